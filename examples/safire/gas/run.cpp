@@ -1,8 +1,9 @@
 // `safire run SCENE.toml`: a fluidized-bed run (Mikami 1998, 3.3-3.5): the scene's settled bed
 // (`safire settle`) fluidized by the gas of its [gas] table for [run] duration. Leaves in the
 // output directory the bed pressure drop (pressure_drop.csv, pressure_drop.png), gas maps
-// (gas_NNNN.vtk every output.vtk_every, voidage_NNNN.png every output.png_every) and
-// summary.txt; prints the summary (--json: as JSON).
+// (gas_NNNN.vtk every output.vtk_every; voidage_NNNN.png and the particles' snapshot bed_NNNN.png,
+// the centre slice of a 3D bed, every output.png_every) and summary.txt; prints the summary
+// (--json: as JSON).
 
 #include "../driver.hpp"
 #include "../engine_variant.hpp"
@@ -54,6 +55,7 @@ std::string run_bed(const std::vector<std::string>& args) {
                     next_vtk += scene.vtk_every;
                 }
                 if (scene.png_every > 0.0 && engine.time() >= next_png) {
+                    write_png(engine, out / numbered("bed", png, "png"));
                     gas::write_cell_png(out / numbered("voidage", png++, "png"),
                                         bed.coupling().voidage(), g.cells, scene.dimension, 0.3,
                                         1.0);

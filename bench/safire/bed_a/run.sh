@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Mikami 1998, Table 3.3, bed A (150 000 particles, 12 x 12 x 30 cells) in safire: the runs behind
+# docs/validation.md and docs/performance.md, section safire-bed-a. A long-run target (about
+# 1.5-2 h of 2 cores on the shared machine), not in ctest.
+#   bench/safire/bed_a/run.sh [BUILD_DIR [STAGE...]]
+# BUILD_DIR defaults to build/beda (a Release build of the target safire). Stages, in this order
+# by default:
+#   settle   `safire settle` (0.4 s without gas)
+#   packing  the settled bed's interior solid fraction and coordination (packing.py)
+#   run      `safire run` at u0 = 1.2 m/s for DURATION (default 0.3 s; pressure_drop.csv/png,
+#            bed_NNNN.png and voidage_NNNN.png centre slices, gas_NNNN.vtk)
+#   perf     `perf record -e cpu-clock` of a short run (PERF_DURATION, default 0.05 s) from the
+#            settled bed into its own directory: its wall seconds per simulated second (perf.json)
+#            and the self time grouped into gas, contacts, neighbour search, integration
+#            (perf_split.txt)
+#   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
+#            over 0.5 s)
+# Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
+# repository root); each command's JSON to <stage>.json beside it, its progress to <stage>.err.
+# THREADS threads (default 2), nice 10, waiting threads yield (the machine is shared). The runs
+# of docs/ ran `THREADS=1 run.sh build/beda umf` and `THREADS=1 run.sh build/beda run` side by side
+# (two single-thread jobs lose less to a loaded machine than one job's two threads waiting for
+# each other), then the perf stage on 2 threads.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../../.." && pwd)
+build=$(cd "${1:-$root/build/beda}" && pwd)
+shift || true
+stages=${*:-settle packing run perf umf}
+scene=$root/bench/safire/bed_a/bed_a.toml
+safire=$build/examples/safire/safire
+out=$root/build/beda-out/bed_a
+duration=${DURATION:-0.3}
+threads=${THREADS:-2}
+export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=$threads
+cd "$root"
+mkdir -p "$out"
+
+# `safire COMMAND SCENE ARGS...` timed; JSON to $out/STAGE.json, progress and time to STAGE.err.
+job() {
+    local stage=$1
+    shift
+    /usr/bin/time -f 'wall %e s, user %U s, sys %S s, max RSS %M kB' \
+        nice -n 10 "$safire" "$@" --threads "$threads" --json > "$out/$stage.json" 2> "$out/$stage.err"
+}
+
+for stage in $stages; do
+    echo "$(date -u +%H:%M:%S) $stage (load: $(cut -d' ' -f1-3 /proc/loadavg))"
+    case $stage in
+    settle) job settle settle "$scene" ;;
+    packing)
+        "$safire" lammps-data "$scene" "$out/settled.data" > /dev/null
+        nice -n 10 python3 "$root/bench/safire/bed_a/packing.py" "$out/settled.data" \
+            > "$out/packing.json"
+        rm "$out/settled.data" ;;
+    run) job run run "$scene" --duration "$duration" ;;
+    perf)
+        # A short run into its own directory (the scene's own outputs stay those of `run`).
+        perf_dir=$out/perf
+        mkdir -p "$perf_dir"
+        cp "$out/settled.bed" "$perf_dir/"
+        sed "s|^directory = .*|directory = \"$perf_dir\"|" "$scene" > "$perf_dir/scene.toml"
+        nice -n 10 perf record -e cpu-clock -F 499 -o "$perf_dir/perf.data" -- \
+            "$safire" run "$perf_dir/scene.toml" --duration "${PERF_DURATION:-0.05}" \
+            --threads "$threads" --json \
+            > "$out/perf.json" 2> "$out/perf.err"
+        perf report -i "$perf_dir/perf.data" --no-children --sort symbol --stdio 2> /dev/null |
+            python3 "$root/bench/safire/bed_a/perf_split.py" > "$out/perf_split.txt" ;;
+    umf) job umf umf "$scene" ;;
+    *) echo "unknown stage '$stage'" >&2; exit 2 ;;
+    esac
+done
