@@ -15,14 +15,26 @@
 // fold, the maximum of the gap over the family (Boost Brent); the stable branch is the one with
 // the larger neck (Lian et al. 1993), y_m above the fold's.
 //
+// Sphere-wall bridges whose waist leaves the liquid. At large V^ and theta the wall bridge near
+// contact has phi + theta > 90 deg: its meridian falls monotonically from the wall to the sphere
+// and its waist lies beyond the sphere's contact line, so no neck radius names it. Those are
+// built in the tangent-angle chart (laplace_young_profile.hpp, TangentAngleProfile): phi and
+// H^ give C at the contact line, the profile runs from psi = phi + theta there to pi - theta at
+// the wall, and at fixed phi one root search in H^ closes the volume (angle_member). The family
+// parameter beyond the transition is the contact radius sin(phi); it equals the neck radius at
+// the transition (the waist on the contact line, sin(phi) = cos(theta)), so y_m stays one
+// continuous, monotone parameter through it. Near it, where the (neck, filling angle) chart is
+// singular, the member of neck y_m is found in the tangent-angle chart too (wall_neck_member).
+//
 // Domain: sphere-sphere bridges that the family follows from contact (a barrel or a neck) to a
 // fold with a neck: every V^ in [1e-5, 0.1] for theta <= 62.5 deg (bench_bridge_domain: 65
 // volumes per angle); beyond, some volumes are refused (e.g. V^ = 0.075 at 65 deg, or V^ = 0.1 at
-// 85 deg, whose fold would be a barrel); sphere-wall bridges whose profile has a neck from contact
-// to rupture, the wall met before or past the profile's steepest point (wall_member): every V^
-// below 55 deg; at 55-60 deg 2-7 of the 65 largest V^ are refused (V^ = 0.1 from 55 deg);
-// unequal spheres: necks, theta up to 30 deg. Outside, the
-// constructor throws invalid_parameter rather than answering wrongly.
+// 85 deg, whose fold would be a barrel); sphere-wall bridges from contact (the waist in the
+// liquid or beyond the sphere's contact line) to a fold with a neck, the wall met before or past
+// the profile's steepest point (wall_member): every V^ for theta <= 70 deg (bench_bridge_domain;
+// tested to 60 deg: tests/bridge/liquid_models/wall_waist_test.cpp), some large V^ refused from
+// 72.5 deg; unequal spheres: necks, theta up to 30 deg. Outside, the constructor throws
+// invalid_parameter rather than answering wrongly.
 //
 // Negative gap (overlap): the solver has no geometry for interpenetrating spheres; at_gap()
 // returns the bridge at contact (h^ = 0) for h^ < 0, the convention of the closed forms too.
@@ -57,7 +69,8 @@ struct LaplaceYoungBridge {
     double filling_angle = 0.0;      // phi on the sphere(s) (rad)
     double wall_radius_hat = 0.0;    // radius of the wetted disc on the wall / R (sphere-wall)
     double mean_curvature_hat = 0.0; // H^ = H R (> 0: liquid pressure below ambient)
-    double neck_radius_hat = 0.0;    // y_0 / R
+    double neck_radius_hat = 0.0;    // y_0 / R (a wall bridge whose waist lies beyond the
+                                     // sphere's contact line: that line's radius sin(phi))
     double volume_hat = 0.0;         // the volume of the computed profile (equals V^)
     double filling_angle_2 = 0.0;    // phi on the second sphere (unequal spheres; else = phi)
 };
@@ -133,12 +146,74 @@ public:
         if (!(y_m > 0.0) || y_m >= 1.0)
             return std::nullopt;
         // A neck meets the sphere at y_c = sin(phi) > y_m on its rising side only while
-        // phi + theta <= pi/2, so y_m < cos(theta); a larger extremum is a barrel's bulge.
+        // phi + theta <= pi/2, so y_m < cos(theta); a larger extremum is a barrel's bulge, and
+        // for the wall a larger parameter is the contact radius sin(phi) of a bridge whose
+        // waist lies beyond the contact line.
+        if (geometry_ == BridgeGeometry::sphere_wall)
+            return y_m > std::cos(theta_) ? angle_member(std::asin(y_m)) : wall_neck_member(y_m);
         if (y_m > std::cos(theta_))
             return barrel_member(y_m);
-        if (geometry_ == BridgeGeometry::sphere_wall)
-            return wall_member(y_m);
         return neck_member(y_m);
+    }
+
+    // The sphere-wall bridge of filling angle phi and mean curvature H^ in the tangent-angle
+    // chart (laplace_young_profile.hpp): C from the sphere's contact line (Eq. 2.3), where
+    // psi = phi + theta, to the plane, where the profile meets it at theta: sin(psi) = sin(theta)
+    // on the far side of pi/2, psi = pi - theta (Eq. 2.2). Its neck_radius_hat is the liquid's
+    // narrowest radius: the waist (psi = pi/2) when the liquid holds it, else the contact line
+    // sin(phi) (the waist lies beyond the sphere contact: phi + theta > pi/2). Nothing when the
+    // chart's branch does not cover the range or the contact point is not on it.
+    std::optional<LaplaceYoungBridge> angle_shape(double phi, double mean_curvature_hat) const {
+        const double h = mean_curvature_hat, y_c = std::sin(phi);
+        const double psi_c = phi + theta_, psi_w = std::numbers::pi - theta_;
+        const laplace_young::TangentAngleProfile p(y_c * std::sin(psi_c) + h * y_c * y_c, h);
+        if (!p.covers(psi_c, psi_w) || !(std::sin(psi_c) + 2.0 * h * y_c > 0.0))
+            return std::nullopt;
+        const auto in = quadrature_ == Quadrature::standard ? p.integrate<31>(psi_c, psi_w, 1e-10)
+                                                            : p.integrate<61>(psi_c, psi_w, 1e-12);
+        LaplaceYoungBridge b;
+        b.status = BridgeStatus::bridge;
+        b.filling_angle = b.filling_angle_2 = phi;
+        b.mean_curvature_hat = h;
+        b.neck_radius_hat = psi_c < 0.5 * std::numbers::pi ? p.radius(0.5 * std::numbers::pi) : y_c;
+        b.force_hat = 2.0 * p.first_integral(); // Eq. 2.7
+        b.wall_radius_hat = p.radius(psi_w);
+        b.gap_hat = in.length - laplace_young::one_minus_cos(phi);
+        b.volume_hat = in.volume - laplace_young::cap_volume(phi);
+        return b;
+    }
+
+    // The sphere-wall bridge of volume V^ at filling angle phi in the tangent-angle chart. At
+    // fixed phi the volume falls monotonically with H^ along the chart's branch (from its end,
+    // D = 0 at the end of the range of smaller sin(psi), to -cap as H^ -> infinity), so one root
+    // search (TOMS 748) in H^ closes Eq. 2.6; nothing when even the branch's end holds less.
+    std::optional<LaplaceYoungBridge> angle_member(double phi) const {
+        const double y_c = std::sin(phi), s_c = std::sin(phi + theta_);
+        const double m = std::min(s_c, std::sin(theta_));
+        if (!(s_c > 0.0) || !(m > 0.0))
+            return std::nullopt;
+        // The branch's end: sin(psi)^2 + 4 H^ C = 0 at the smaller sine m, C = y_c s_c + H^ y_c^2.
+        const double h_end = -m * m / (2.0 * y_c * (s_c + std::sqrt((s_c - m) * (s_c + m))));
+        const auto excess = [&](double h) {
+            const auto b = angle_shape(phi, h);
+            return b ? b->volume_hat - volume_hat_ : std::numeric_limits<double>::quiet_NaN();
+        };
+        double lo = h_end + 1e-9 * (1.0 + std::abs(h_end)), f_lo = excess(lo);
+        if (!(f_lo > 0.0))
+            return std::nullopt;
+        double hi = std::max(1.0, 2.0 * std::abs(h_end)), f_hi = excess(hi);
+        for (int i = 0; i < 60 && f_hi >= 0.0; ++i) {
+            lo = hi;
+            f_lo = f_hi;
+            hi *= 2.0;
+            f_hi = excess(hi);
+        }
+        if (!(f_hi < 0.0))
+            return std::nullopt;
+        std::uintmax_t iterations = 200;
+        const auto r = boost::math::tools::toms748_solve(
+            excess, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(53), iterations);
+        return angle_shape(phi, 0.5 * (r.first + r.second));
     }
 
     // The sphere-wall member whose neck is y_m. Where the curvature is negative the wall meets
@@ -154,13 +229,46 @@ public:
             return std::nullopt;
         std::optional<LaplaceYoungBridge> best = neck_member(y_m);
         double limit = best ? best->filling_angle : hi;
-        for (const auto root : {WallRoot::near, WallRoot::far}) {
-            if (auto b = first_volume_root(y_m, lo, limit, root)) {
-                limit = b->filling_angle;
-                best = b;
+        // A sheet can end and start again between two samples of the scan (at V^ = 1e-5, 55 deg
+        // the far root near the fold lies on a sheet 0.1 deg wide): where the coarse scan finds
+        // no root, a dense one looks again.
+        for (const int samples : {32, 512}) {
+            for (const auto root : {WallRoot::near, WallRoot::far}) {
+                if (auto b = first_volume_root(y_m, lo, limit, root, samples)) {
+                    limit = b->filling_angle;
+                    best = b;
+                }
             }
+            if (best)
+                break;
         }
         return best;
+    }
+
+    // The sphere-wall member of neck y_m <= cos(theta). As y_m nears cos(theta) the neck nears
+    // the sphere's contact line, where the (neck, filling angle) chart is singular: its volume
+    // residual grows from 1e-13 at 5 % below cos(theta) to 1e-8 at 2e-4 below, and closer it
+    // misses the member. Within those 5 % the member is the tangent-angle chart's bridge whose
+    // waist is y_m, found by a root search in phi between asin(y_m) (the waist below y_m) and
+    // pi/2 - theta (the waist on the contact line, cos(theta) > y_m).
+    std::optional<LaplaceYoungBridge> wall_neck_member(double y_m) const {
+        if (y_m > std::cos(theta_) * (1.0 - 0.05)) {
+            const auto excess = [&](double phi) {
+                const auto a = angle_member(phi);
+                return a ? a->neck_radius_hat - y_m : std::numeric_limits<double>::quiet_NaN();
+            };
+            const double lo = std::asin(y_m), hi = 0.5 * std::numbers::pi - theta_;
+            const double f_lo = excess(lo), f_hi = excess(hi);
+            if (f_lo < 0.0 && f_hi > 0.0) {
+                std::uintmax_t iterations = 200;
+                const auto r = boost::math::tools::toms748_solve(
+                    excess, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(53),
+                    iterations);
+                if (auto b = angle_member(0.5 * (r.first + r.second)))
+                    return b;
+            }
+        }
+        return wall_member(y_m);
     }
 
     // The member whose neck y_m meets the sphere, the wall (if any) at the nearer root.
@@ -361,12 +469,12 @@ private:
     }
 
     // The sphere-wall shape of neck y_m on one sheet whose volume is V^ at the smallest filling
-    // angle in (lo, hi): a scan crowded towards lo (where the family's roots lie) brackets the
+    // angle in (lo, hi): a scan of `samples` filling angles crowded towards lo (where the
+    // family's roots lie) brackets the
     // first sign change of V - V^, also at the edge of the sheet (found by bisection) where the
     // wall point leaves the profile, and a root search closes it.
     std::optional<LaplaceYoungBridge> first_volume_root(double y_m, double lo, double hi,
-                                                        WallRoot root) const {
-        constexpr int samples = 32;
+                                                        WallRoot root, int samples) const {
         double a = lo;
         std::optional<LaplaceYoungBridge> sa;
         for (int i = 1; i <= samples; ++i) {

@@ -48,6 +48,11 @@ inline double cap_volume(double phi) {
     return std::numbers::pi * a * a * (3.0 - a) / 3.0;
 }
 
+// Axial length and volume (pi * integral of y^2 dx) of a piece of profile.
+struct ProfileIntegrals {
+    double length, volume;
+};
+
 class NeckProfile {
 public:
     // Through the contact point of radius y_c at inclination pi/2 - contact (contact = phi +
@@ -101,9 +106,7 @@ public:
     // Gauss-Kronrod quadrature with Points nodes. tolerance bounds the error estimate
     // |Gauss - Kronrod| relative to the integral; that estimate is the Gauss rule's error, so
     // the Kronrod value returned is far more accurate (self-convergence: docs/bridge-models.md).
-    struct Integrals {
-        double length, volume;
-    };
+    using Integrals = ProfileIntegrals;
     template <unsigned Points = 31>
     Integrals integrate(double a, double b, double tolerance) const {
         using Quadrature = boost::math::quadrature::gauss_kronrod<double, Points>;
@@ -148,6 +151,68 @@ private:
     double y_m_ = 0.0;
     double h_ = 0.0, c_ = 0.0, root_d_ = 0.0, contact_arc_ = 0.0;
     bool valid_ = true;
+};
+
+// The same meridians charted by the tangent angle psi between the profile and the axis
+// (sin(psi) = cos(alpha), psi = pi/2 at an extremum): the first integral Eq. 2.2,
+// y sin(psi) + H^ y^2 = C, gives the radius in closed form on the branch continuous with the
+// catenoid's y = C / sin(psi) at H^ = 0,
+//   y(psi) = 2 C / (sin(psi) + D),   D = sqrt(sin(psi)^2 + 4 H^ C) = sin(psi) + 2 H^ y,
+// and, differentiating it, dy/dpsi = -y cos(psi) / D, dx/dpsi = -y sin(psi) / D (x grows as psi
+// falls). Neither needs an extremum of the radius in the range: a neck (psi = pi/2) inside it is
+// an ordinary point, and a piece of profile whose waist lies outside (a monotone meridian) is
+// charted as well. The chart ends where D = 0, the steepest point of a profile of negative
+// curvature, past which psi turns back (those points need NeckProfile's arc length).
+class TangentAngleProfile {
+public:
+    TangentAngleProfile(double first_integral, double mean_curvature)
+        : c_(first_integral), h_(mean_curvature) {}
+
+    double mean_curvature() const { return h_; }
+    double first_integral() const { return c_; }
+
+    // Whether the branch is a profile for psi in [a, b] inside (0, pi): C > 0 and D > 0 there
+    // (sin^2 is least at an end of the range).
+    bool covers(double a, double b) const {
+        const double m = std::min(std::sin(a), std::sin(b));
+        return c_ > 0.0 && m > 0.0 && a < b && b < std::numbers::pi && m * m + 4.0 * h_ * c_ > 0.0;
+    }
+
+    double radius(double psi) const {
+        const double s = std::sin(psi);
+        return 2.0 * c_ / (s + root(s));
+    }
+
+    // Axial length and volume between psi = a < b (adaptive Gauss-Kronrod, as NeckProfile).
+    template <unsigned Points = 31>
+    ProfileIntegrals integrate(double a, double b, double tolerance) const {
+        using Quadrature = boost::math::quadrature::gauss_kronrod<double, Points>;
+        constexpr unsigned max_depth = 10;
+        const auto slope = [this](double psi, double& y) { // -dx/dpsi; sets y
+            const double s = std::sin(psi), d = root(s);
+            y = 2.0 * c_ / (s + d);
+            return y * s / d;
+        };
+        const double length = Quadrature::integrate(
+            [&](double psi) {
+                double y = 0.0;
+                return slope(psi, y);
+            },
+            a, b, max_depth, tolerance);
+        const double volume = Quadrature::integrate(
+            [&](double psi) {
+                double y = 0.0;
+                const double w = slope(psi, y);
+                return w * y * y;
+            },
+            a, b, max_depth, tolerance);
+        return {length, std::numbers::pi * volume};
+    }
+
+private:
+    double root(double s) const { return std::sqrt(s * s + 4.0 * h_ * c_); }
+
+    double c_, h_;
 };
 
 } // namespace cohesive::laplace_young
