@@ -2,7 +2,7 @@
 // The exact solver (laplace_young.hpp) as a LiquidBridgeForceModel: every call solves the
 // bridge (milliseconds), so it is the reference of the other models, not a model for a DEM
 // loop (use TabulatedExact there). Outside the solver's domain (laplace_young.hpp: e.g. the
-// wall beyond about 32.5 deg) it throws invalid_parameter.
+// wall's largest V^ beyond 70 deg) it throws invalid_parameter.
 
 #include <cohesive/bridge/liquid/force_model.hpp>
 #include <cohesive/bridge/liquid/laplace_young.hpp>
