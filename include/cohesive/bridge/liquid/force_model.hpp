@@ -41,6 +41,20 @@ concept LiquidBridgeForceModel = requires(const M& m, BridgeGeometry g, double v
     { m.validity() } -> std::same_as<ValidityRange>;
 };
 
+// Optional: a model that looks a bridge's (V^, theta) up once, when the bridge forms, so that
+// each step pays for the gap only (LiquidBridge keeps the result in the bridge's history):
+//  - prepare(g, V^, theta) -> M::Prepared, a small copyable struct;
+//  - force_hat(g, prepared, h^) == force_hat(g, V^, theta, h^), to the bit, for the prepared
+//    (g, V^, theta).
+// Models without it keep working: the bridge then passes (V^, theta) at every evaluation.
+template <class M>
+concept PreparedForceModel = LiquidBridgeForceModel<M> && std::copyable<typename M::Prepared> &&
+    requires(const M& m, BridgeGeometry g, double v, double theta, double h,
+             const typename M::Prepared& p) {
+    { m.prepare(g, v, theta) } -> std::same_as<typename M::Prepared>;
+    { m.force_hat(g, p, h) } -> std::convertible_to<double>;
+};
+
 // Throws invalid_parameter when (V^, theta) lies outside the model's range, unless
 // extrapolation is allowed; non-physical values (V^ <= 0, theta outside [0, pi/2)) always throw.
 inline void check_in_range(const ValidityRange& r, double volume_hat, double contact_angle,

@@ -19,6 +19,9 @@
 // model's wall form. The contact angle of unlike surfaces follows
 // pair_contact_angle.hpp.
 //
+// A model with a preparation (PreparedForceModel, force_model.hpp) is asked for it once, when
+// the bridge forms; the history keeps it, and each evaluation pays for the gap only.
+//
 // Energy: stored_energy is the work done against the pull since the bridge formed (trapezoidal
 // along the gaps the contact visits, so it is path-independent to second order in the step);
 // at rupture it is released as dissipated_energy (the next respond() reports it), so a
@@ -64,11 +67,24 @@ struct LiquidBridgeParameters {
     WallFilm wall_film = WallFilm::wet;
 };
 
+namespace detail {
+// What a bridge keeps of its force model's preparation: nothing for a model without one.
+template <class Model>
+struct PreparedOf {
+    struct type {};
+};
+template <PreparedForceModel Model>
+struct PreparedOf<Model> {
+    using type = typename Model::Prepared;
+};
+} // namespace detail
+
 template <LiquidBridgeForceModel Model>
 class LiquidBridge {
 public:
     using part_kind = cohesion_part_tag;
     using Units = LiquidFilms::Units;
+    using Prepared = typename detail::PreparedOf<Model>::type;
 
     template <int Dim>
     struct History {
@@ -80,6 +96,7 @@ public:
         double last_gap = 0.0;      // gap (m) and pull (N) at the last evaluation
         double last_pull = 0.0;
         double released_energy = 0.0; // freed at the last rupture, not yet reported (J)
+        [[no_unique_address]] Prepared prepared{}; // the model's look-up of (V^, theta)
 
         bool bridged() const { return volume_hat > 0.0; }
         History mirrored() const {
@@ -150,7 +167,7 @@ public:
         h.released_energy = 0.0;
         if (!h.bridged())
             return r;
-        const double f = pull(c, h.volume_hat, h.rupture_gap);
+        const double f = pull(c, h);
         h.stored_energy += path_work(h.last_gap, h.last_pull, c.gap, f, h.rupture_gap);
         h.last_gap = c.gap;
         h.last_pull = f;
@@ -163,12 +180,20 @@ public:
     // this contact's gap: 0 at or beyond rupture_gap, the contact value in overlap.
     template <int Dim>
     double pull(const Contact<Dim>& c, double volume_hat, double rupture_gap) const {
-        if (c.gap >= rupture_gap)
-            return 0.0;
-        const double r = pair_radius(c);
-        const double gap_hat = c.gap > 0.0 ? c.gap / r : 0.0;
-        return std::numbers::pi * r * gamma_ *
-               model_.force_hat(geometry(c), volume_hat, angle(c), gap_hat);
+        return pull_at(c, rupture_gap, [&](BridgeGeometry g, double gap_hat) {
+            return model_.force_hat(g, volume_hat, angle(c), gap_hat);
+        });
+    }
+    // The same for the live bridge of h, through the model's preparation when it has one (the
+    // same value to the bit).
+    template <int Dim>
+    double pull(const Contact<Dim>& c, const History<Dim>& h) const {
+        if constexpr (PreparedForceModel<Model>)
+            return pull_at(c, h.rupture_gap, [&](BridgeGeometry g, double gap_hat) {
+                return model_.force_hat(g, h.prepared, gap_hat);
+            });
+        else
+            return pull(c, h.volume_hat, h.rupture_gap);
     }
 
     // The live bridge's liquid volume (m^3); 0 without a bridge.
@@ -210,6 +235,16 @@ private:
                            "the liquid bridge's force model");
     }
 
+    // F = pi R gamma F^(h / R), with F^ = force_hat(geometry, h^); 0 at or beyond rupture_gap.
+    template <int Dim, class ForceHat>
+    double pull_at(const Contact<Dim>& c, double rupture_gap, ForceHat&& force_hat) const {
+        if (c.gap >= rupture_gap)
+            return 0.0;
+        const double r = pair_radius(c);
+        const double gap_hat = c.gap > 0.0 ? c.gap / r : 0.0;
+        return std::numbers::pi * r * gamma_ * force_hat(geometry(c), gap_hat);
+    }
+
     template <int Dim>
     static BridgeGeometry geometry(const Contact<Dim>& c) {
         return c.wall ? BridgeGeometry::sphere_wall : BridgeGeometry::sphere_sphere;
@@ -238,9 +273,11 @@ private:
         h.from_j = from_j;
         h.volume_hat = volume_hat;
         h.rupture_gap = r * model_.rupture_gap_hat(geometry(c), volume_hat, angle(c));
+        if constexpr (PreparedForceModel<Model>)
+            h.prepared = model_.prepare(geometry(c), volume_hat, angle(c));
         h.stored_energy = 0.0;
         h.last_gap = c.gap;
-        h.last_pull = pull(c, volume_hat, h.rupture_gap);
+        h.last_pull = pull(c, h);
     }
 
     template <int Dim>

@@ -64,19 +64,29 @@ public:
     static ValidityRange validity() { return {1e-5, 1e-2, 0.0, 50.0 * std::numbers::pi / 180.0}; }
     Extrapolation extrapolation() const { return extrapolation_; }
 
-    // F^ at gap h^ (Eq. 2.8); the contact value F^(0) for h^ < 0; 0 at or beyond h_c^.
-    double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
-                     double gap_hat) const {
-        if (gap_hat >= rupture_gap_hat(g, volume_hat, contact_angle))
-            return 0.0;
+    // Eqs. 2.8-2.12 at one (V^, theta), evaluated once per bridge (force_model.hpp,
+    // PreparedForceModel): h_c^ and F^ = exp(A h^ + B) + C.
+    struct Prepared {
+        double rupture_gap_hat = 0.0, a = 0.0, b = 0.0, c = 0.0;
+    };
+    Prepared prepare(BridgeGeometry g, double volume_hat, double contact_angle) const {
         const MikamiForceFit& f = g == BridgeGeometry::sphere_sphere ? k_.sphere : k_.wall;
         const double ln_v = std::log(volume_hat);
         const double t2 = contact_angle * contact_angle;
+        return {rupture_gap_hat(g, volume_hat, contact_angle), f.a * std::pow(volume_hat, f.b),
+                (f.b_t * ln_v + f.c_t) * t2 + f.b_v * ln_v + f.c_v, f.c_1 * ln_v + f.c_0};
+    }
+
+    // F^ at gap h^ (Eq. 2.8); the contact value F^(0) for h^ < 0; 0 at or beyond h_c^.
+    double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
+                     double gap_hat) const {
+        return force_hat(g, prepare(g, volume_hat, contact_angle), gap_hat);
+    }
+    double force_hat(BridgeGeometry /*g*/, const Prepared& p, double gap_hat) const {
+        if (gap_hat >= p.rupture_gap_hat)
+            return 0.0;
         const double h = gap_hat > 0.0 ? gap_hat : 0.0;
-        const double a = f.a * std::pow(volume_hat, f.b);
-        const double b = (f.b_t * ln_v + f.c_t) * t2 + f.b_v * ln_v + f.c_v;
-        const double c = f.c_1 * ln_v + f.c_0;
-        return std::exp(a * h + b) + c;
+        return std::exp(p.a * h + p.b) + p.c;
     }
 
     // h_c^ (Eqs. 2.11, 2.12).
