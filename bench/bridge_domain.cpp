@@ -1,6 +1,6 @@
 // The exact solver's domain, measured: for each contact angle (0 to 90 deg in 2.5 deg steps)
 // and geometry, how many of 65 log-spaced V^ in [1e-5, 0.1] the constructor refuses.
-//   bench_bridge_domain      (about 50 s; prints one line per angle with refusals)
+//   bench_bridge_domain      (about 40 s of CPU; prints one line per angle with refusals)
 #include <cohesive/bridge/liquid/laplace_young.hpp>
 
 #include <cmath>

@@ -18,7 +18,7 @@ constexpr double volume_min = 1e-5, volume_max = 0.1;
 constexpr int volume_count = 33; // 8 per decade
 constexpr double angle_step = 2.5 * std::numbers::pi / 180.0;
 constexpr int sphere_angle_count = 25; // 0 .. 60 deg
-constexpr int wall_angle_count = 22;   // 0 .. 52.5 deg
+constexpr int wall_angle_count = 25;   // 0 .. 60 deg
 constexpr int gap_count = 25;          // q: h / h_c = 1 - (1 - q^2)^2, q in [0, 1]
 
 void write_array(const char* name, const std::vector<double>& v) {

@@ -151,15 +151,15 @@ TEST_CASE("Tabulated exact model: within 0.5 % of the solver between its nodes",
     CHECK_NOTHROW(TabulatedExact(ss, 0.1, 60 * deg));
     CHECK_THROWS_AS(TabulatedExact(ss, 1e-3, 61 * deg), invalid_parameter);
     CHECK_THROWS_AS(TabulatedExact(ss, 0.2, 0.1), invalid_parameter);
-    // The wall's box: theta up to 52.5 deg (the solver refuses V^ = 0.1 from 55 deg).
-    CHECK(TabulatedExact::validity(sw).contact_angle_max == Approx(52.5 * deg).epsilon(1e-12));
-    CHECK_NOTHROW(TabulatedExact(sw, 0.1, TabulatedExact::validity(sw).contact_angle_max));
-    CHECK_THROWS_AS(TabulatedExact(sw, 1e-3, 55 * deg), invalid_parameter);
-    CHECK_NOTHROW(TabulatedExact(sw, 1e-3, 55 * deg, Extrapolation::allow));
+    // The wall's box: the too, theta up to 60 deg; one step beyond is refused.
+    CHECK(TabulatedExact::validity(sw).contact_angle_max == Approx(60 * deg).epsilon(1e-12));
+    CHECK_NOTHROW(TabulatedExact(sw, 0.1, 60 * deg));
+    CHECK_THROWS_AS(TabulatedExact(sw, 1e-3, 61 * deg), invalid_parameter);
+    CHECK_NOTHROW(TabulatedExact(sw, 1e-3, 61 * deg, Extrapolation::allow));
     // Allowed extrapolation clamps to the box edge.
     const TabulatedExact loose(Extrapolation::allow);
     const double edge = TabulatedExact::validity(sw).contact_angle_max;
-    CHECK(loose.force_hat(sw, 1e-3, 55 * deg, 0.01) == loose.force_hat(sw, 1e-3, edge, 0.01));
+    CHECK(loose.force_hat(sw, 1e-3, 61 * deg, 0.01) == loose.force_hat(sw, 1e-3, edge, 0.01));
 }
 
 TEST_CASE("Every model refuses NaN and negative (V^, theta) even when extrapolating",
