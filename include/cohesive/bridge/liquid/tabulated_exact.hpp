@@ -106,17 +106,40 @@ public:
     }
     Extrapolation extrapolation() const { return extrapolation_; }
 
+    // A bridge's (V^, theta) looked up once (LiquidBridge does it when the bridge forms): its
+    // h_c^ and the nodes and weights of the (ln V^, theta) cell it lies in, so that a force
+    // evaluation interpolates along the gap only (force_model.hpp, PreparedForceModel).
+    struct Prepared {
+        double rupture_gap_hat = 0.0;                   // h_c^
+        double volume_weight = 0.0, angle_weight = 0.0; // fractions of a step above the nodes
+        int first = 0;                                  // offset of the low corner's q row
+    };
+
+    static Prepared prepare(BridgeGeometry g, double volume_hat, double contact_angle) {
+        const bridge_table::Table& t = table(g);
+        const double x = clamp(t.ln_volume, std::log(volume_hat));
+        const double a = clamp(t.angle, contact_angle);
+        const auto sv = bridge_table::linear(t.ln_volume, x);
+        const auto sa = bridge_table::linear(t.angle, a);
+        return {rupture_gap(t, x, a), sv.t, sa.t,
+                (sv.first * t.angle.count + sa.first) * t.gap.count};
+    }
+
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
                      double gap_hat) const {
+        return force_hat(g, prepare(g, volume_hat, contact_angle), gap_hat);
+    }
+    // p must come from prepare() with the same geometry g.
+    double force_hat(BridgeGeometry g, const Prepared& p, double gap_hat) const {
         const bridge_table::Table& t = table(g);
-        return interpolate(t, t.force, volume_hat, contact_angle, gap_hat);
+        return interpolate(t, t.force, p, gap_hat);
     }
 
     // The filling angle on the sphere (rad), interpolated like the force; 0 when ruptured.
     double filling_angle(BridgeGeometry g, double volume_hat, double contact_angle,
                          double gap_hat) const {
         const bridge_table::Table& t = table(g);
-        return interpolate(t, t.filling, volume_hat, contact_angle, gap_hat);
+        return interpolate(t, t.filling, prepare(g, volume_hat, contact_angle), gap_hat);
     }
 
     double rupture_gap_hat(BridgeGeometry g, double volume_hat, double contact_angle) const {
@@ -135,30 +158,26 @@ private:
         return std::clamp(x, a.start, a.start + (a.count - 1) * a.step);
     }
 
-    // values[iv][it][iq] at (V^, theta, h^): linear in ln V^ and theta, cubic in q; 0 at and
-    // beyond the rupture gap.
-    static double interpolate(const bridge_table::Table& t, const double* values, double volume_hat,
-                              double contact_angle, double gap_hat) {
-        const double x = clamp(t.ln_volume, std::log(volume_hat));
-        const double a = clamp(t.angle, contact_angle);
-        const double hc = rupture_gap(t, x, a);
+    // values[iv][it][iq] at the prepared (V^, theta) and h^: linear in ln V^ and theta, cubic in
+    // q; 0 at and beyond the rupture gap.
+    static double interpolate(const bridge_table::Table& t, const double* values, const Prepared& p,
+                              double gap_hat) {
+        const double hc = p.rupture_gap_hat;
         if (gap_hat >= hc)
             return 0.0;
         const double u = gap_hat > 0.0 ? gap_hat / hc : 0.0;
         const auto sq = bridge_table::cubic(t.gap, std::sqrt(u / (1.0 + std::sqrt(1.0 - u))));
-        const auto sv = bridge_table::linear(t.ln_volume, x);
-        const auto sa = bridge_table::linear(t.angle, a);
-        const int nt = t.angle.count, nq = t.gap.count;
-        const auto along_gap = [&](int iv, int it) {
-            const double* r = values + (iv * nt + it) * nq + sq.first;
+        const int nq = t.gap.count, next_angle = nq, next_volume = t.angle.count * nq;
+        const auto along_gap = [&](int offset) {
+            const double* r = values + p.first + offset + sq.first;
             return sq.weight[0] * r[0] + sq.weight[1] * r[1] + sq.weight[2] * r[2] +
                    sq.weight[3] * r[3];
         };
-        const int v = sv.first, k = sa.first;
-        const double low = along_gap(v, k) + sa.t * (along_gap(v, k + 1) - along_gap(v, k));
+        const double low = along_gap(0) + p.angle_weight * (along_gap(next_angle) - along_gap(0));
         const double high =
-            along_gap(v + 1, k) + sa.t * (along_gap(v + 1, k + 1) - along_gap(v + 1, k));
-        return low + sv.t * (high - low);
+            along_gap(next_volume) +
+            p.angle_weight * (along_gap(next_volume + next_angle) - along_gap(next_volume));
+        return low + p.volume_weight * (high - low);
     }
 
     // h_c^ at (ln V^, theta), bicubic.
