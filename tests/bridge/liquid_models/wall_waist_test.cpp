@@ -167,9 +167,9 @@ TEST_CASE("Exact sphere-wall bridge: F(h) is continuous and falls through the tr
             CHECK(step > 0.0);
             CHECK(step < 1.5 * (force[i - 1] - force[i]));
         }
-        // The two charts meet: the members just below and above the parameter cos(theta) (the
-        // (neck, filling angle) chart's last neck, the tangent-angle chart's first contact
-        // radius) are the same bridge to first order in the 1e-7 step.
+        // The parameter is continuous: the members just below and above cos(theta) (named by
+        // their waist, and by their contact radius) are the same bridge to first order in the
+        // 1e-7 step.
         const double y = std::cos(theta);
         const auto below = s.member(y * (1 - 1e-7)), above = s.member(y * (1 + 1e-7));
         REQUIRE(below);
@@ -179,5 +179,14 @@ TEST_CASE("Exact sphere-wall bridge: F(h) is continuous and falls through the tr
         CHECK(below->force_hat == Approx(above->force_hat).epsilon(1e-5));
         CHECK(below->gap_hat == Approx(above->gap_hat).margin(1e-6));
         CHECK(below->filling_angle == Approx(above->filling_angle).epsilon(1e-5));
+        // Inside the 5 % below cos(theta) where members are found by their waist in the
+        // tangent-angle chart, the (neck, filling angle) chart still closes at 4 % below: the
+        // two independent charts give the same bridge.
+        const auto by_neck = s.wall_member(0.96 * y), by_waist = s.member(0.96 * y);
+        REQUIRE(by_neck);
+        REQUIRE(by_waist);
+        CHECK(by_neck->force_hat == Approx(by_waist->force_hat).epsilon(1e-10));
+        CHECK(by_neck->gap_hat == Approx(by_waist->gap_hat).epsilon(1e-10));
+        CHECK(by_neck->filling_angle == Approx(by_waist->filling_angle).epsilon(1e-10));
     }
 }

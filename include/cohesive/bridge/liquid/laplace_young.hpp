@@ -184,9 +184,10 @@ public:
     }
 
     // The sphere-wall bridge of volume V^ at filling angle phi in the tangent-angle chart. At
-    // fixed phi the volume falls monotonically with H^ along the chart's branch (from its end,
-    // D = 0 at the end of the range of smaller sin(psi), to -cap as H^ -> infinity), so one root
-    // search (TOMS 748) in H^ closes Eq. 2.6; nothing when even the branch's end holds less.
+    // fixed phi the volume falls with H^ along the chart's branch, from its end (D = 0 at the
+    // end of the range of smaller sin(psi)) to -cap as H^ -> infinity (seen in scans of H^ at
+    // 50-60 deg, phi 5-55 deg; the family's continuity in h^ is tested), so one root search
+    // (TOMS 748) in H^ closes Eq. 2.6; nothing when even the branch's end holds less.
     std::optional<LaplaceYoungBridge> angle_member(double phi) const {
         const double y_c = std::sin(phi), s_c = std::sin(phi + theta_);
         const double m = std::min(s_c, std::sin(theta_));
@@ -470,9 +471,8 @@ private:
 
     // The sphere-wall shape of neck y_m on one sheet whose volume is V^ at the smallest filling
     // angle in (lo, hi): a scan of `samples` filling angles crowded towards lo (where the
-    // family's roots lie) brackets the
-    // first sign change of V - V^, also at the edge of the sheet (found by bisection) where the
-    // wall point leaves the profile, and a root search closes it.
+    // family's roots lie) brackets the first sign change of V - V^, also at the edge of the sheet
+    // (found by bisection) where the wall point leaves the profile, and a root search closes it.
     std::optional<LaplaceYoungBridge> first_volume_root(double y_m, double lo, double hi,
                                                         WallRoot root, int samples) const {
         double a = lo;
