@@ -10,9 +10,10 @@ import sys
 
 PARTS = [  # matched against the symbol without its template arguments; first match wins
     ("gas", re.compile(r"safire::gas::|Eigen::(Sparse|ConjugateGradient|internal::conservative_sparse|"
-                       r"SimplicialLDLT|SimplicialCholesky|DiagonalPreconditioner|internal::sparse)")),
+                       r"SimplicialLDLT|SimplicialCholesky|DiagonalPreconditioner|internal::sparse|"
+                       r"internal::conjugate_gradient)")),
     ("contacts", re.compile(r"Engine::compute_forces|cohesive::(Contact|Coulomb|LinearSpringDashpot|"
-                            r"ContactLaw|detail::sin_cos)|sincos")),
+                            r"ContactLaw|Interaction|detail::sin_cos)|sincos")),
     ("neighbour search", re.compile(r"Engine::rebuild|CellGrid")),
     ("integration and force gathering", re.compile(r"Engine::step")),
     ("kernel", re.compile(r"^\[k\]")),

@@ -7,14 +7,14 @@
 # by default:
 #   settle   `safire settle` (0.4 s without gas)
 #   packing  the settled bed's interior solid fraction and coordination (packing.py)
-#   run      `safire run` at u0 = 1.2 m/s for DURATION (default 0.3 s; pressure_drop.csv/png,
+#   run      `safire run` at u0 = 1.2 m/s for DURATION (default 0.5 s; pressure_drop.csv/png,
 #            bed_NNNN.png and voidage_NNNN.png centre slices, gas_NNNN.vtk)
 #   perf     `perf record -e cpu-clock` of a short run (PERF_DURATION, default 0.05 s) from the
 #            settled bed into its own directory: its wall seconds per simulated second (perf.json)
 #            and the self time grouped into gas, contacts, neighbour search, integration
 #            (perf_split.txt)
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
-#            over 0.5 s)
+#            over 0.35 s)
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
 # repository root); each command's JSON to <stage>.json beside it, its progress to <stage>.err.
 # THREADS threads (default 2), nice 10, waiting threads yield (the machine is shared). The runs
@@ -29,7 +29,7 @@ stages=${*:-settle packing run perf umf}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
-duration=${DURATION:-0.3}
+duration=${DURATION:-0.5}
 threads=${THREADS:-2}
 export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=$threads
 cd "$root"
