@@ -3,6 +3,7 @@
 #include "scene.hpp"
 
 #include "laws.hpp"
+#include "scene_table.hpp"
 
 #include <cohesive/bridge/liquid/liquid_film.hpp>
 #include <cohesive/bridge/solid/neck_force.hpp>
@@ -24,167 +25,28 @@ double Scene::particle_mass() const {
 
 namespace {
 
-std::string show(const toml::node& n) {
-    std::ostringstream o;
-    if (n.is_string())
-        o << '"' << n.as_string()->get() << '"';
-    else if (n.is_table())
-        o << "a table";
-    else if (n.is_array())
-        o << "an array";
-    else
-        n.visit([&](const auto& v) { o << v; });
-    return o.str();
-}
-
-// Reads one table. Keys outside `allowed` are rejected up front (a misspelt key is reported
-// as such, not as the missing key it was meant to be).
-class TableReader {
-public:
-    TableReader(const toml::table* table, std::string name, const std::filesystem::path& file,
-                const std::set<std::string>& allowed)
-        : table_(table), name_(std::move(name)), file_(file.string()) {
-        if (!table_)
-            return;
-        for (const auto& [k, v] : *table_) {
-            const std::string key(k.str());
-            if (!allowed.count(key)) {
-                std::string list;
-                for (const auto& a : allowed)
-                    list += (list.empty() ? "" : ", ") + a;
-                throw scene_error(file_ + ": unknown key '" + name_ + "." + key + "' (" + name_ +
-                                  " takes: " + list + ")");
-            }
-        }
-    }
-
-    bool present(const std::string& key) const { return table_ && table_->contains(key); }
-
-    // A finite number in [lo, hi] (open at either end when the flag says so).
-    double number(const std::string& key, std::optional<double> fallback, double lo, double hi,
-                  bool lo_open = false, const std::string& unit = "") {
-        std::ostringstream range;
-        range << "a number in " << (lo_open ? "(" : "[") << lo << ", ";
-        if (std::isinf(hi))
-            range << "inf)";
-        else
-            range << hi << "]";
-        if (!unit.empty())
-            range << " " << unit;
-        const toml::node* n = node(key);
-        if (!n) {
-            if (!fallback)
-                missing(key, range.str());
-            return *fallback;
-        }
-        const std::optional<double> v = n->value<double>();
-        if (!(v && std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v <= hi))
-            fail(key, *n, range.str());
-        return *v;
-    }
-
-    long integer(const std::string& key, std::optional<long> fallback, long lo, long hi) {
-        const std::string range =
-            "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        const toml::node* n = node(key);
-        if (!n) {
-            if (!fallback)
-                missing(key, range);
-            return *fallback;
-        }
-        const auto v = n->is_integer() ? n->value<std::int64_t>() : std::nullopt;
-        if (!v || *v < lo || *v > hi)
-            fail(key, *n, range);
-        return static_cast<long>(*v);
-    }
-
-    bool boolean(const std::string& key, bool fallback) {
-        const toml::node* n = node(key);
-        if (!n)
-            return fallback;
-        if (!n->is_boolean())
-            fail(key, *n, "true or false");
-        return n->as_boolean()->get();
-    }
-
-    std::string choice(const std::string& key, const std::string& fallback,
-                       const std::vector<std::string>& allowed) {
-        const toml::node* n = node(key);
-        if (!n)
-            return fallback;
-        std::string list;
-        for (const auto& a : allowed)
-            list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-        if (!n->is_string())
-            fail(key, *n, "one of " + list);
-        const std::string v = n->as_string()->get();
-        for (const auto& a : allowed)
-            if (v == a)
-                return v;
-        fail(key, *n, "one of " + list);
-    }
-
-    std::string text(const std::string& key, const std::string& fallback) {
-        const toml::node* n = node(key);
-        if (!n)
-            return fallback;
-        if (!n->is_string() || n->as_string()->get().empty())
-            fail(key, *n, "a non-empty string");
-        return n->as_string()->get();
-    }
-
-    // A key that must not appear in this scene (e.g. depth in 2D).
-    void forbid(const std::string& key, const std::string& why) const {
-        if (table_ && table_->contains(key))
-            fail(key, *table_->get(key), "absent: " + why);
-    }
-
-    [[noreturn]] void fail(const std::string& key, const toml::node& n,
-                           const std::string& allowed) const {
-        throw scene_error(file_ + ": " + name_ + "." + key + " = " + show(n) +
-                          " is invalid (allowed: " + allowed + ")");
-    }
-
-    [[noreturn]] void missing(const std::string& key, const std::string& allowed) const {
-        throw scene_error(file_ + ": missing key " + name_ + "." + key + " (" + allowed + ")");
-    }
-
-private:
-    const toml::node* node(const std::string& key) const {
-        return table_ ? table_->get(key) : nullptr;
-    }
-
-    const toml::table* table_;
-    std::string name_, file_;
-};
-
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// The table root.name; prefix is root's own name with a dot ("" for the file's top level).
-const toml::table* subtable(const toml::table& root, const std::string& name,
-                            const std::filesystem::path& file, const std::string& prefix = "") {
+// The file's top-level table [name], or null when absent.
+const toml::table* top_table(const toml::table& root, const std::string& name,
+                             const std::filesystem::path& file) {
     const toml::node* n = root.get(name);
-    if (!n)
-        return nullptr;
-    if (!n->is_table())
-        throw scene_error(file.string() + ": " + prefix + name + " = " + show(*n) +
-                          " is invalid (allowed: a table [" + prefix + name + "])");
-    return n->as_table();
+    if (n && !n->is_table())
+        throw scene_error(file.string() + ": " + name + " = " + shown(*n) +
+                          " is invalid (allowed: a table [" + name + "])");
+    return n ? n->as_table() : nullptr;
 }
 
 // [contact.liquid] or [contact.sintering] (not both); either asks for law = "linear", the
 // thesis' spring (a sintered bond's tensile spring is the contact's k_n, 3.5.1 assumption 1).
-void read_bridges(const toml::table* contact_table, const TableReader& contact,
-                  const std::filesystem::path& file, Scene& s) {
-    const toml::table* liquid =
-        contact_table ? subtable(*contact_table, "liquid", file, "contact.") : nullptr;
-    const toml::table* sintering =
-        contact_table ? subtable(*contact_table, "sintering", file, "contact.") : nullptr;
+void read_bridges(const TableReader& contact, const std::filesystem::path& file, Scene& s) {
+    const toml::table* liquid = contact.table("liquid");
+    const toml::table* sintering = contact.table("sintering");
     if (liquid && sintering)
-        contact.fail("sintering", *contact_table->get("sintering"),
+        contact.fail("sintering", *contact.node("sintering"),
                      "absent when [contact.liquid] is given: one bridge kind per scene");
     if ((liquid || sintering) && s.law != LawKind::linear)
-        contact.fail("law", *contact_table->get("law"),
+        contact.fail("law", *contact.node("law"),
                      std::string("\"linear\" with [contact.") + (liquid ? "liquid" : "sintering") +
                          "] (the thesis' spring)");
     if (liquid) {
@@ -237,7 +99,7 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
                               "' (allowed: [bed], [particles], [contact], [time], [settle], "
                               "[run], [output], [gas])");
 
-    TableReader bed(subtable(root, "bed", file), "bed", file,
+    TableReader bed(top_table(root, "bed", file), "bed", file,
                     {"dimension", "width", "depth", "height"});
     s.dimension = static_cast<int>(bed.integer("dimension", std::nullopt, 2, 3));
     s.width = bed.number("width", std::nullopt, 0.0, inf, true, "m");
@@ -247,14 +109,13 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
     else
         bed.forbid("depth", "a 2D bed is one particle thick");
 
-    TableReader particles(subtable(root, "particles", file), "particles", file,
+    TableReader particles(top_table(root, "particles", file), "particles", file,
                           {"count", "diameter", "density"});
     s.count = particles.integer("count", std::nullopt, 1, 100'000'000);
     s.diameter = particles.number("diameter", std::nullopt, 0.0, inf, true, "m");
     s.density = particles.number("density", std::nullopt, 0.0, inf, true, "kg/m^3");
 
-    const toml::table* contact_table = subtable(root, "contact", file);
-    TableReader contact(contact_table, "contact", file,
+    TableReader contact(top_table(root, "contact", file), "contact", file,
                         {"law", "stiffness", "tangential_stiffness", "youngs_modulus",
                          "poisson_ratio", "restitution", "friction", "overlap_guard", "liquid",
                          "sintering"});
@@ -275,9 +136,9 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
         contact.forbid("stiffness", "only for law = \"linear\"");
         contact.forbid("tangential_stiffness", "only for law = \"linear\"");
     }
-    read_bridges(contact_table, contact, file, s);
+    read_bridges(contact, file, s);
 
-    TableReader time(subtable(root, "time", file), "time", file,
+    TableReader time(top_table(root, "time", file), "time", file,
                      {"step", "accept_unstable_step", "gravity", "impact_speed"});
     s.gravity = time.number("gravity", 9.81, 0.0, inf, false, "m/s^2");
     s.impact_speed = time.number("impact_speed", 1.0, 0.0, inf, true, "m/s");
@@ -299,7 +160,7 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
         s.warnings.push_back(m.str() + "; accepted by time.accept_unstable_step");
     }
 
-    TableReader settle(subtable(root, "settle", file), "settle", file,
+    TableReader settle(top_table(root, "settle", file), "settle", file,
                        {"duration", "seed", "spacing", "speed"});
     s.settle_duration = settle.number("duration", 0.5, 0.0, inf, true, "s");
     s.seed = static_cast<std::uint64_t>(
@@ -307,11 +168,11 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
     s.insertion_spacing = settle.number("spacing", 1.2, 1.0, 10.0, true, "x d_p");
     s.insertion_speed = settle.number("speed", 0.1, 0.0, inf, false, "m/s");
 
-    TableReader run(subtable(root, "run", file), "run", file, {"duration", "skin"});
+    TableReader run(top_table(root, "run", file), "run", file, {"duration", "skin"});
     s.duration = run.number("duration", 1.0, 0.0, inf, true, "s");
     s.skin_fraction = run.number("skin", 0.1, 0.0, 10.0, true, "x d_p");
 
-    TableReader output(subtable(root, "output", file), "output", file,
+    TableReader output(top_table(root, "output", file), "output", file,
                        {"directory", "vtk_every", "csv_every", "png_every", "checkpoint_every"});
     s.output_directory = output.text("directory", "safire-out/" + file.stem().string());
     s.vtk_every = output.number("vtk_every", 0.0, 0.0, inf, false, "s (0 = never)");
@@ -319,7 +180,7 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
     s.png_every = output.number("png_every", 0.0, 0.0, inf, false, "s (0 = never)");
     s.checkpoint_every = output.number("checkpoint_every", 0.0, 0.0, inf, false, "s (0 = never)");
 
-    if (const toml::table* gas = subtable(root, "gas", file))
+    if (const toml::table* gas = top_table(root, "gas", file))
         s.gas = *gas;
 
     // The particles must fit the insertion lattice (checked here, not mid-run).

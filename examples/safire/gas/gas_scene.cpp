@@ -2,6 +2,8 @@
 
 #include "gas_scene.hpp"
 
+#include "../scene_table.hpp"
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -13,111 +15,22 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::string shown(const toml::node& n) {
-    std::ostringstream o;
-    if (n.is_string())
-        o << '"' << n.as_string()->get() << '"';
-    else if (n.is_table())
-        o << "a table";
-    else if (n.is_array())
-        o << "an array";
-    else
-        n.visit([&](const auto& v) { o << v; });
-    return o.str();
-}
-
-// Keys of one table: each read marks its key known; done() rejects any other.
-class Keys {
-public:
-    Keys(const toml::table& t, std::string name, std::string file)
-        : t_(t), name_(std::move(name)), file_(std::move(file)) {}
-
-    const toml::node* get(const std::string& key) {
-        known_.insert(key);
-        return t_.get(key);
-    }
-    double number(const std::string& key, double fallback, double lo, double hi, bool lo_open,
-                  const char* unit) {
-        const toml::node* n = get(key);
-        if (!n)
-            return fallback;
-        const auto v = n->value<double>();
-        if (!(v && std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v <= hi)) {
-            std::ostringstream r;
-            r << "a number in " << (lo_open ? "(" : "[") << lo << ", ";
-            if (std::isinf(hi))
-                r << "inf)";
-            else
-                r << hi << "]";
-            r << " " << unit;
-            fail(key, *n, r.str());
-        }
-        return *v;
-    }
-    int integer(const std::string& key, int fallback, int lo, int hi) {
-        const toml::node* n = get(key);
-        if (!n)
-            return fallback;
-        const auto v = n->is_integer() ? n->value<std::int64_t>() : std::nullopt;
-        if (!v || *v < lo || *v > hi)
-            fail(key, *n, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-        return static_cast<int>(*v);
-    }
-    std::string choice(const std::string& key, const std::string& fallback,
-                       const std::set<std::string>& allowed) {
-        const toml::node* n = get(key);
-        if (!n)
-            return fallback;
-        std::string list;
-        for (const auto& a : allowed)
-            list += (list.empty() ? "\"" : ", \"") + a + "\"";
-        if (!n->is_string() || !allowed.count(n->as_string()->get()))
-            fail(key, *n, "one of " + list);
-        return n->as_string()->get();
-    }
-    const toml::table* table(const std::string& key) {
-        const toml::node* n = get(key);
-        if (n && !n->is_table())
-            fail(key, *n, "a table [" + name_ + "." + key + "]");
-        return n ? n->as_table() : nullptr;
-    }
-    void done() const {
-        for (const auto& [k, v] : t_) {
-            if (known_.count(std::string(k.str())))
-                continue;
-            std::string list;
-            for (const auto& a : known_)
-                list += (list.empty() ? "" : ", ") + a;
-            throw scene_error(file_ + ": unknown key '" + name_ + "." + std::string(k.str()) +
-                              "' (" + name_ + " takes: " + list + ")");
-        }
-    }
-    [[noreturn]] void fail(const std::string& key, const toml::node& n,
-                           const std::string& allowed) const {
-        throw scene_error(file_ + ": " + name_ + "." + key + " = " + shown(n) +
-                          " is invalid (allowed: " + allowed + ")");
-    }
-    [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-        throw scene_error(file_ + ": " + name_ + "." + key + ": " + why);
-    }
-
-private:
-    const toml::table& t_;
-    std::string name_, file_;
-    std::set<std::string> known_;
-};
-
 } // namespace
 
 GasScene read_gas_scene(const Scene& scene) {
     const std::string file = scene.file.string();
     if (!scene.gas)
         throw scene_error(file + ": missing table [gas] (the gas phase: cells, inlet, ...)");
-    Keys k(*scene.gas, "gas", file);
+    const TableReader k(&*scene.gas, "gas", file,
+                        {"cells", "depth", "density", "viscosity", "drag", "inlet",
+                         "superficial_velocity", "nozzle_count", "nozzle_width",
+                         "background_velocity", "step_ratio", "min_voidage", "max_iterations",
+                         "tolerance", "pressure_relaxation", "velocity_relaxation", "pulse",
+                         "umf"});
     GasScene g;
     const int dim = scene.dimension;
 
-    const toml::node* cells = k.get("cells");
+    const toml::node* cells = k.node("cells");
     const toml::array* list = cells ? cells->as_array() : nullptr;
     if (!cells)
         throw scene_error(file + ": missing key gas.cells (an array of " + std::to_string(dim) +
@@ -145,6 +58,8 @@ GasScene read_gas_scene(const Scene& scene) {
     }
     if (dim == 2)
         g.depth = k.number("depth", scene.diameter, 0.0, inf, true, "m");
+    else
+        k.forbid("depth", "a 3D bed's depth is bed.depth");
     g.gas.density = k.number("density", 1.15, 0.0, inf, true, "kg/m^3");
     g.gas.viscosity = k.number("viscosity", 1.75e-5, 0.0, inf, true, "Pa s");
     g.drag = k.choice("drag", "ergun_wen_yu", {"ergun_wen_yu", "di_felice"}) == "di_felice"
@@ -153,14 +68,18 @@ GasScene read_gas_scene(const Scene& scene) {
     g.nozzles = k.choice("inlet", "distributor", {"distributor", "nozzles"}) == "nozzles";
     g.superficial_velocity = k.number("superficial_velocity", 0.0, 0.0, 100.0, false, "m/s");
     if (g.nozzles) {
-        g.nozzle_count = k.integer("nozzle_count", 6, 1, 1000);
+        g.nozzle_count = static_cast<int>(k.integer("nozzle_count", 6, 1, 1000));
         g.nozzle_width = k.number("nozzle_width", scene.width / g.cells[0], 0.0,
                                   scene.width / g.nozzle_count, true, "m");
         g.background_velocity = k.number("background_velocity", 0.0, 0.0, 100.0, false, "m/s");
+    } else {
+        for (const char* key : {"nozzle_count", "nozzle_width", "background_velocity"})
+            k.forbid(key, "only with inlet = \"nozzles\"");
     }
-    g.step_ratio = k.integer("step_ratio", 10, 1, 100000);
+    g.step_ratio = static_cast<int>(k.integer("step_ratio", 10, 1, 100000));
     g.min_voidage = k.number("min_voidage", 0.25, 0.0, 1.0, true, "(-)");
-    g.solver.max_iterations = k.integer("max_iterations", g.solver.max_iterations, 1, 10000);
+    g.solver.max_iterations =
+        static_cast<int>(k.integer("max_iterations", g.solver.max_iterations, 1, 10000));
     g.solver.tolerance = k.number("tolerance", g.solver.tolerance, 0.0, 1.0, true, "(-)");
     g.solver.pressure_relaxation =
         k.number("pressure_relaxation", g.solver.pressure_relaxation, 0.0, 1.0, true, "(-)");
@@ -168,25 +87,21 @@ GasScene read_gas_scene(const Scene& scene) {
         k.number("velocity_relaxation", g.solver.velocity_relaxation, 0.0, 1.0, true, "(-)");
 
     if (const toml::table* p = k.table("pulse")) {
-        Keys pk(*p, "gas.pulse", file);
+        const TableReader pk(p, "gas.pulse", file, {"velocity", "period", "duration", "width"});
         g.pulse = true;
-        g.pulse_velocity = pk.number("velocity", 0.0, 0.0, 1000.0, true, "m/s");
+        g.pulse_velocity =
+            pk.number("velocity", std::nullopt, 0.0, 1000.0, true, "m/s in the opening");
         g.pulse_period = pk.number("period", 0.5, 0.0, inf, true, "s");
         g.pulse_duration = pk.number("duration", 0.1, 0.0, g.pulse_period, true, "s");
         g.pulse_width = pk.number("width", scene.width / g.cells[0], 0.0, scene.width, true, "m");
-        if (!p->contains("velocity"))
-            throw scene_error(file + ": missing key gas.pulse.velocity (m/s in the opening)");
-        pk.done();
     }
     if (const toml::table* u = k.table("umf")) {
-        Keys uk(*u, "gas.umf", file);
+        const TableReader uk(u, "gas.umf", file, {"start_velocity", "hold", "ramp"});
         g.umf = true;
         g.umf_start_velocity = uk.number("start_velocity", 1.2, 0.0, 100.0, true, "m/s");
         g.umf_hold = uk.number("hold", 0.5, 0.0, inf, false, "s");
         g.umf_ramp = uk.number("ramp", 13.0, 0.0, inf, true, "s");
-        uk.done();
     }
-    k.done();
     return g;
 }
 
