@@ -9,7 +9,7 @@
 // In the thesis' scale F^ = F / (pi R gamma). No rupture criterion of its own: Lian et al.
 // (1993), lian_rupture.hpp. Validity: V^ in [1e-5, 0.1], theta in [0, 50 deg] (as Willett's).
 
-#include <cohesive/bridge/liquid/force_model.hpp>
+#include <cohesive/bridge/liquid/closed_form_model.hpp>
 #include <cohesive/bridge/liquid/lian_rupture.hpp>
 
 #include <cmath>
@@ -17,19 +17,12 @@
 
 namespace cohesive {
 
-class Rabinovich {
+class Rabinovich : public ClosedFormModel<Rabinovich> {
 public:
-    explicit Rabinovich(Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {}
-    Rabinovich(double volume_hat, double contact_angle,
-               Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {
-        check_in_range(*this, volume_hat, contact_angle);
-    }
+    using ClosedFormModel::ClosedFormModel;
 
     static constexpr const char* name() { return "rabinovich"; }
     static ValidityRange validity() { return {1e-5, 0.1, 0.0, 50.0 * std::numbers::pi / 180.0}; }
-    Extrapolation extrapolation() const { return extrapolation_; }
 
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
                      double gap_hat) const {
@@ -50,9 +43,6 @@ public:
     double rupture_gap_hat(BridgeGeometry, double volume_hat, double contact_angle) const {
         return lian_rupture_gap_hat(volume_hat, contact_angle);
     }
-
-private:
-    Extrapolation extrapolation_;
 };
 
 } // namespace cohesive

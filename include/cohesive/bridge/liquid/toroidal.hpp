@@ -10,7 +10,7 @@
 // Lian et al. found it within 10 % of the exact force; validity here: V^ in [1e-5, 0.1],
 // theta in [0, 60 deg] (measured in docs/bridge-models.md).
 
-#include <cohesive/bridge/liquid/force_model.hpp>
+#include <cohesive/bridge/liquid/closed_form_model.hpp>
 #include <cohesive/bridge/liquid/laplace_young_profile.hpp>
 #include <cohesive/bridge/liquid/lian_rupture.hpp>
 
@@ -22,19 +22,12 @@
 
 namespace cohesive {
 
-class Toroidal {
+class Toroidal : public ClosedFormModel<Toroidal> {
 public:
-    explicit Toroidal(Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {}
-    Toroidal(double volume_hat, double contact_angle,
-             Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {
-        check_in_range(*this, volume_hat, contact_angle);
-    }
+    using ClosedFormModel::ClosedFormModel;
 
     static constexpr const char* name() { return "toroidal"; }
     static ValidityRange validity() { return {1e-5, 0.1, 0.0, 60.0 * std::numbers::pi / 180.0}; }
-    Extrapolation extrapolation() const { return extrapolation_; }
 
     struct Shape {
         double filling_angle, meridian_radius, neck_radius, volume_hat;
@@ -90,9 +83,6 @@ public:
     double rupture_gap_hat(BridgeGeometry, double volume_hat, double contact_angle) const {
         return lian_rupture_gap_hat(volume_hat, contact_angle);
     }
-
-private:
-    Extrapolation extrapolation_;
 };
 
 } // namespace cohesive

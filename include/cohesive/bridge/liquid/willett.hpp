@@ -11,7 +11,7 @@
 // in R (an assumption, measured in docs/bridge-models.md).
 // Validity: the fit's range V^ in [1e-5, 0.1], theta in [0, 50 deg].
 
-#include <cohesive/bridge/liquid/force_model.hpp>
+#include <cohesive/bridge/liquid/closed_form_model.hpp>
 #include <cohesive/core/contact.hpp>
 
 #include <cmath>
@@ -24,19 +24,12 @@ inline double willett_effective_radius(double r1, double r2) {
     return 2.0 * effective_radius(r1, r2);
 }
 
-class Willett {
+class Willett : public ClosedFormModel<Willett> {
 public:
-    explicit Willett(Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {}
-    Willett(double volume_hat, double contact_angle,
-            Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {
-        check_in_range(*this, volume_hat, contact_angle);
-    }
+    using ClosedFormModel::ClosedFormModel;
 
     static constexpr const char* name() { return "willett"; }
     static ValidityRange validity() { return {1e-5, 0.1, 0.0, 50.0 * std::numbers::pi / 180.0}; }
-    Extrapolation extrapolation() const { return extrapolation_; }
 
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
                      double gap_hat) const {
@@ -53,9 +46,6 @@ public:
         const double c = std::cbrt(volume_hat);
         return (1.0 + 0.5 * contact_angle) * (c + 0.1 * c * c);
     }
-
-private:
-    Extrapolation extrapolation_;
 };
 
 } // namespace cohesive

@@ -15,7 +15,7 @@
 // Wall: the Derjaguin radius R* = 2R, as for the simple form (willett.hpp): F^ = 4 F*(V^ / 8,
 // S+ = (h^ / 2) sqrt(2 / V^)). Rupture gap: Willett's (1 + theta/2)(V^^(1/3) + 0.1 V^^(2/3)).
 
-#include <cohesive/bridge/liquid/force_model.hpp>
+#include <cohesive/bridge/liquid/closed_form_model.hpp>
 #include <cohesive/bridge/liquid/willett.hpp>
 
 #include <cmath>
@@ -23,19 +23,12 @@
 
 namespace cohesive {
 
-class WillettFull {
+class WillettFull : public ClosedFormModel<WillettFull> {
 public:
-    explicit WillettFull(Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {}
-    WillettFull(double volume_hat, double contact_angle,
-                Extrapolation extrapolation = Extrapolation::forbid)
-        : extrapolation_(extrapolation) {
-        check_in_range(*this, volume_hat, contact_angle);
-    }
+    using ClosedFormModel::ClosedFormModel;
 
     static constexpr const char* name() { return "willett-full"; }
     static ValidityRange validity() { return {1e-4, 0.1, 0.0, 50.0 * std::numbers::pi / 180.0}; }
-    Extrapolation extrapolation() const { return extrapolation_; }
 
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
                      double gap_hat) const {
@@ -69,9 +62,6 @@ public:
     double rupture_gap_hat(BridgeGeometry g, double volume_hat, double contact_angle) const {
         return Willett().rupture_gap_hat(g, volume_hat, contact_angle);
     }
-
-private:
-    Extrapolation extrapolation_;
 };
 
 } // namespace cohesive
