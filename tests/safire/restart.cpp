@@ -1,6 +1,6 @@
 // Checkpoint and restart: a run restarted from a state file continues bit for bit as the
-// uninterrupted run (dry and wet: the liquid films are part of the state); and the result does
-// not depend on the number of threads.
+// uninterrupted run (dry, wet and sintering: the liquid films and the necks are part of the
+// state); and the result does not depend on the number of threads.
 
 #include "bed.hpp"
 #include "engine_variant.hpp"
@@ -150,5 +150,43 @@ TEST_CASE("a restarted wet bed reproduces the uninterrupted run bit for bit, fil
     CHECK(restarted.films().assigned_units() == run.films().assigned_units());
     CHECK(std::memcmp(restarted.films().data(), run.films().data(),
                       run.size() * sizeof(cohesive::LiquidFilms::Units)) == 0);
+    std::filesystem::remove(file);
+}
+
+TEST_CASE(
+    "a restarted sintering bed reproduces the uninterrupted run bit for bit, necks included") {
+    // examples/safire/scenes/short_solid.toml: settled cold, heated; the necks keep growing
+    // across the checkpoint.
+    const safire::Scene scene = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
+                                                   "examples/safire/scenes/short_solid.toml");
+    using SolidEngine = safire::Engine<2, safire::SolidLaw>;
+    const auto file = std::filesystem::temp_directory_path() / "safire_test_restart_solid.state";
+    auto run = std::get<SolidEngine>(safire::make_engine(scene));
+    safire::insert_particles(run, scene);
+    while (run.time() < scene.settle_duration)
+        run.step();
+    run.set_temperature(scene.sintering.temperature, run.time());
+    for (int s = 0; s < 500; ++s)
+        run.step();
+    REQUIRE(run.bridge_count() > 50);
+    const std::vector<double> necks_at_checkpoint = run.largest_neck_radius();
+    safire::save_state(run, safire::law_name_of(run), file);
+    for (int s = 0; s < 500; ++s)
+        run.step();
+
+    auto restarted = std::get<SolidEngine>(safire::make_engine(scene));
+    safire::load_state(restarted, safire::law_name_of(restarted), file);
+    for (int s = 0; s < 500; ++s)
+        restarted.step();
+    CHECK(restarted.steps() == run.steps());
+    CHECK(same_bits(run, restarted));
+    CHECK(restarted.bridge_count() == run.bridge_count());
+    CHECK(restarted.largest_neck_radius() == run.largest_neck_radius());
+    // Necks grew after the checkpoint, so the comparison covers growing necks.
+    const std::vector<double> necks = run.largest_neck_radius();
+    long grown = 0;
+    for (std::size_t p = 0; p < necks.size(); ++p)
+        grown += necks[p] > necks_at_checkpoint[p];
+    CHECK(grown > 20);
     std::filesystem::remove(file);
 }

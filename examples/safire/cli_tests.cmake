@@ -1,0 +1,21 @@
+# safire's command-line tests (beside the library-level tests in tests/safire*): the wiring of
+# the subcommands, their exit status and messages.
+include(${PROJECT_SOURCE_DIR}/cmake/CohesiveCliTest.cmake)
+set(_scenes ${PROJECT_SOURCE_DIR}/examples/safire/scenes)
+
+# The thesis' step gives a pair contact only ~3.6 steps (issue 5; Mikami 1998, Eq. 3.19 with
+# the reduced mass), and the scene's accepted unstable step is reported as a warning.
+cohesive_add_cli_test(NAME safire_check_thesis_step
+                      MATCH "steps_per_pair_contact +3\\.5[89].*warning: time.step"
+                      COMMAND $<TARGET_FILE:safire> check ${_scenes}/default.toml)
+cohesive_add_cli_test(NAME safire_missing_scene_is_an_error EXIT 2
+                      MATCH "cannot read scene file"
+                      COMMAND $<TARGET_FILE:safire> check ${_scenes}/no_such_scene.toml)
+cohesive_add_cli_test(NAME safire_unknown_subcommand_is_an_error EXIT 2
+                      COMMAND $<TARGET_FILE:safire> fluidise ${_scenes}/default.toml)
+
+add_test(NAME safire_dem_restart_continues_bit_for_bit
+         COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire> -DSCENE=${_scenes}/short_wet.toml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_test -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.cmake)
+set_tests_properties(safire_dem_restart_continues_bit_for_bit PROPERTIES LABELS "cli")
