@@ -43,6 +43,16 @@ bool same_bits(const E& a, const E& b) {
            same(a.spins(), b.spins()) && same(a.contact_forces(), b.contact_forces());
 }
 
+// The scene's engine loaded from a state file and stepped `steps` times.
+template <class E>
+E restarted_run(const safire::Scene& scene, const std::filesystem::path& file, int steps) {
+    auto e = std::get<E>(safire::make_engine(scene));
+    safire::load_state(e, safire::law_name_of(e), file);
+    for (int s = 0; s < steps; ++s)
+        e.step();
+    return e;
+}
+
 } // namespace
 
 TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit") {
@@ -57,10 +67,7 @@ TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit") {
             run.step();
         REQUIRE(run.rebuilds() > 2);
 
-        auto restarted = std::get<std::decay_t<decltype(run)>>(safire::make_engine(scene));
-        safire::load_state(restarted, safire::law_name_of(restarted), file);
-        for (int s = 0; s < 400; ++s)
-            restarted.step();
+        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(scene, file, 400);
         CHECK(restarted.steps() == run.steps());
         CHECK(restarted.time() == run.time());
         CHECK(same_bits(run, restarted));
@@ -139,10 +146,7 @@ TEST_CASE("a restarted wet bed reproduces the uninterrupted run bit for bit, fil
         run.step();
     REQUIRE(run.rebuilds() > rebuilds);
 
-    auto restarted = std::get<WetEngine>(safire::make_engine(scene));
-    safire::load_state(restarted, safire::law_name_of(restarted), file);
-    for (int s = 0; s < 300; ++s)
-        restarted.step();
+    const auto restarted = restarted_run<WetEngine>(scene, file, 300);
     CHECK(restarted.steps() == run.steps());
     CHECK(same_bits(run, restarted));
     CHECK(restarted.bridge_count() == run.bridge_count());
@@ -174,10 +178,7 @@ TEST_CASE(
     for (int s = 0; s < 500; ++s)
         run.step();
 
-    auto restarted = std::get<SolidEngine>(safire::make_engine(scene));
-    safire::load_state(restarted, safire::law_name_of(restarted), file);
-    for (int s = 0; s < 500; ++s)
-        restarted.step();
+    const auto restarted = restarted_run<SolidEngine>(scene, file, 500);
     CHECK(restarted.steps() == run.steps());
     CHECK(same_bits(run, restarted));
     CHECK(restarted.bridge_count() == run.bridge_count());
