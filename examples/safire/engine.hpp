@@ -252,12 +252,17 @@ public:
     // ---- state for checkpoints ----------------------------------------------------------
     // Everything the next step reads, so that a restart continues bit for bit. Archive is
     // called with each member in turn (state_io.hpp).
-    // A liquid law adds the films (units per particle and the quantum), a solid law the
-    // temperature; a dry law's files are as before.
+    // A liquid law adds the size of its contact history (ahead of the histories, so that a file
+    // of another layout is refused by name) and the films (units per particle and the
+    // quantum), a solid law the temperature; a dry law's files are as before.
     template <class Archive>
     void save(Archive& a) const {
-        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_,
-          pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
+        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
+        if constexpr (liquid) {
+            const std::uint64_t layout = sizeof(History);
+            a(layout);
+        }
+        a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
         if constexpr (liquid) {
             const std::vector<Units> units(films_.data(), films_.data() + films_.size());
             a(units, films_.quantum());
@@ -267,8 +272,17 @@ public:
     }
     template <class Archive>
     void load(Archive& a) {
-        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_,
-          pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
+        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
+        if constexpr (liquid) {
+            std::uint64_t layout = 0;
+            a(layout);
+            if (layout != sizeof(History))
+                throw run_error("the state file was written by another version of safire (its "
+                                "liquid-bridge contacts are not this build's " +
+                                std::to_string(sizeof(History)) +
+                                "-byte histories): run `safire settle` again");
+        }
+        a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
         if constexpr (liquid) {
             std::vector<Units> units;
             double quantum = 0.0;
@@ -656,8 +670,8 @@ void Engine<Dim, Law>::update_liquid_bridges() requires liquid {
         // A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: the slots clearly
         // outside both skip the contact geometry (the margin keeps the test conservative; the
         // part decides on the exact gap).
-        const double margin = 1e-9 * touch;
-        if (bridge.bridged() ? std::sqrt(distance2) - touch < bridge.rupture_gap - margin
+        const double margin = 1e-9 * touch, held = touch + bridge.rupture_gap - margin;
+        if (bridge.bridged() ? distance2 < held * held
                              : distance2 > (touch + margin) * (touch + margin))
             continue;
         particle_law_.update(pair_contact(k), pair_history_[k], films_, i, j);
