@@ -6,9 +6,12 @@
 //   touching: every pair overlaps (0 to 10 um), so both laws do all their work;
 //   candidates: gaps uniform in [-10 um, h_c), what a neighbor list sized to the wet reach hands
 //               the law; the dry law returns early for the pairs apart.
+// The force models with and without their preparation (force_model.hpp, PreparedForceModel:
+// the bridge looks (V^, theta) up once when it forms): *_table and *_unprepared.
 // Each benchmark evaluates all 4096 contacts per iteration; items/s = contacts/s.
 #include <cohesive/bridge/liquid/liquid_bridge.hpp>
 #include <cohesive/bridge/liquid/mikami_regression.hpp>
+#include <cohesive/bridge/liquid/tabulated_exact.hpp>
 #include <cohesive/bridge/liquid/viscous_bridge.hpp>
 #include <cohesive/elastic/linear_spring_dashpot.hpp>
 #include <cohesive/friction/coulomb.hpp>
@@ -26,20 +29,37 @@ namespace {
 constexpr std::size_t contact_count = 4096;
 constexpr double radius = 0.5e-3, volume_hat = 1e-2, dt = 25.9e-6;
 
+// A model without its preparation: the bridge passes (V^, theta) at every evaluation.
+template <class Model>
+struct Unprepared {
+    Model model = Model();
+    double force_hat(BridgeGeometry g, double v, double theta, double h) const {
+        return model.force_hat(g, v, theta, h);
+    }
+    double rupture_gap_hat(BridgeGeometry g, double v, double theta) const {
+        return model.rupture_gap_hat(g, v, theta);
+    }
+    ValidityRange validity() const { return model.validity(); }
+};
+
+template <class Model = MikamiRegression>
+using WetLawOf = ContactLaw<LinearSpringDashpot, Coulomb, LiquidBridge<Model>>;
 using Bridge = LiquidBridge<MikamiRegression>;
 using DryLaw = ContactLaw<LinearSpringDashpot, Coulomb>;
-using WetLaw = ContactLaw<LinearSpringDashpot, Coulomb, Bridge>;
+using WetLaw = WetLawOf<>;
 using ViscousWetLaw = ContactLaw<LinearSpringDashpot, Coulomb, ViscousBridge<Bridge>>;
 
-Bridge bridge() {
-    return Bridge{MikamiRegression{},
-                  {.surface_tension = 0.07275, .volume_hat = volume_hat, .contact_angle = 0.0}};
+template <class Model = MikamiRegression>
+LiquidBridge<Model> bridge() {
+    return LiquidBridge<Model>{
+        Model{}, {.surface_tension = 0.07275, .volume_hat = volume_hat, .contact_angle = 0.0}};
 }
 DryLaw dry_law() {
     return DryLaw{LinearSpringDashpot{800.0, 0.9}, Coulomb{0.3}};
 }
-WetLaw wet_law() {
-    return WetLaw{LinearSpringDashpot{800.0, 0.9}, Coulomb{0.3}, bridge()};
+template <class Model = MikamiRegression>
+WetLawOf<Model> wet_law() {
+    return WetLawOf<Model>{LinearSpringDashpot{800.0, 0.9}, Coulomb{0.3}, bridge<Model>()};
 }
 ViscousWetLaw viscous_wet_law() {
     return ViscousWetLaw{LinearSpringDashpot{800.0, 0.9}, Coulomb{0.3},
@@ -138,6 +158,21 @@ void BM_wet_candidates(benchmark::State& s) {
 void BM_wet_update_candidates(benchmark::State& s) {
     update_and_interact_all(s, wet_law(), false);
 }
+void BM_wet_touching_unprepared(benchmark::State& s) {
+    interact_all(s, wet_law<Unprepared<MikamiRegression>>(), true);
+}
+void BM_wet_touching_table(benchmark::State& s) {
+    interact_all(s, wet_law<TabulatedExact>(), true);
+}
+void BM_wet_touching_table_unprepared(benchmark::State& s) {
+    interact_all(s, wet_law<Unprepared<TabulatedExact>>(), true);
+}
+void BM_wet_candidates_table(benchmark::State& s) {
+    interact_all(s, wet_law<TabulatedExact>(), false);
+}
+void BM_wet_candidates_table_unprepared(benchmark::State& s) {
+    interact_all(s, wet_law<Unprepared<TabulatedExact>>(), false);
+}
 
 } // namespace
 
@@ -148,5 +183,10 @@ BENCHMARK(BM_wet_viscous_touching);
 BENCHMARK(BM_dry_candidates);
 BENCHMARK(BM_wet_candidates);
 BENCHMARK(BM_wet_update_candidates);
+BENCHMARK(BM_wet_touching_unprepared);
+BENCHMARK(BM_wet_touching_table);
+BENCHMARK(BM_wet_touching_table_unprepared);
+BENCHMARK(BM_wet_candidates_table);
+BENCHMARK(BM_wet_candidates_table_unprepared);
 
 BENCHMARK_MAIN();
