@@ -54,11 +54,17 @@ std::string run_umf(const std::vector<std::string>& args) {
                 bed.weight_per_area(), "bed weight less buoyancy per area");
             const double wen_yu = cohesive::fluidization::wen_yu_umf(
                 scene.diameter, scene.density, {g.gas.density, g.gas.viscosity}, scene.gravity);
-            if (!std::isfinite(umf.umf))
+            if (!std::isfinite(umf.umf) && umf.packed_bins < 3)
                 throw run_error("no u_mf found: the packed branch has " +
                                 std::to_string(umf.packed_bins) +
                                 " velocity bins below 0.6 x the plateau (needs 3): "
                                 "ramp u0 further down or for longer");
+            if (!std::isfinite(umf.umf))
+                throw run_error("no u_mf found: the fit a u + b u^2 of the packed branch (" +
+                                std::to_string(umf.packed_bins) +
+                                " velocity bins) never reaches the plateau of " +
+                                std::to_string(umf.plateau_pressure_drop) + " Pa (see " +
+                                (out / "umf.csv").string() + ")");
             Report r;
             r.add("umf", umf.umf, "m/s");
             r.add("plateau_pressure_drop", umf.plateau_pressure_drop, "Pa");
