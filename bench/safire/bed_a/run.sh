@@ -13,6 +13,9 @@
 #            settled bed into its own directory: its wall seconds per simulated second (perf.json)
 #            and the self time grouped into gas, contacts, neighbour search, integration
 #            (perf_split.txt)
+#   nozzles  `safire run` for NOZZLE_DURATION (default 0.15 s) with Table 3.3's other inlet, 9
+#            nozzles (3 x 3) of 4.2 mm instead of the porous plate, into nozzles/ (the scene
+#            derived from bed_a.toml with sed; the settled bed copied)
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
 #            over 0.35 s)
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
@@ -20,12 +23,15 @@
 # THREADS threads (default 2), nice 10, waiting threads yield (the machine is shared). The runs
 # of docs/ ran `THREADS=1 run.sh build/beda umf` and `THREADS=1 run.sh build/beda run` side by side
 # (two single-thread jobs lose less to a loaded machine than one job's two threads waiting for
-# each other), then the perf stage on 2 threads.
+# each other), then the nozzles stage beside run, then perf (PERF_DURATION=0.03) on 2 and on 1
+# thread. They started from the bed of `safire settle bench/safire/bed_150k.toml` (same particles,
+# column, seed and spacing, 0.3 s) copied to build/beda-out/bed_a/settled.bed: the settle stage
+# ran at 12 steps/s on the loaded machine and was stopped.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${1:-$root/build/beda}" && pwd)
 shift || true
-stages=${*:-settle packing run perf umf}
+stages=${*:-settle packing run perf nozzles umf}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
@@ -65,6 +71,13 @@ for stage in $stages; do
             > "$out/perf.json" 2> "$out/perf.err"
         perf report -i "$perf_dir/perf.data" --no-children --sort symbol --stdio 2> /dev/null |
             python3 "$root/bench/safire/bed_a/perf_split.py" > "$out/perf_split.txt" ;;
+    nozzles)
+        mkdir -p "$out/nozzles"
+        cp "$out/settled.bed" "$out/nozzles/"
+        sed -e "s|^directory = .*|directory = \"$out/nozzles\"|" \
+            -e 's|^inlet = "distributor"|inlet = "nozzles"\nnozzle_count = 3 # per axis: 9\nnozzle_width = 4.2e-3 # m|' \
+            "$scene" > "$out/nozzles/scene.toml"
+        job nozzles run "$out/nozzles/scene.toml" --duration "${NOZZLE_DURATION:-0.15}" ;;
     umf) job umf umf "$scene" ;;
     *) echo "unknown stage '$stage'" >&2; exit 2 ;;
     esac
