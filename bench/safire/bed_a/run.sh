@@ -16,6 +16,8 @@
 #   nozzles  `safire run` for NOZZLE_DURATION (default 0.15 s) with Table 3.3's other inlet, 9
 #            nozzles (3 x 3) of 4.2 mm instead of the porous plate, into nozzles/ (the scene
 #            derived from bed_a.toml with sed; the settled bed copied)
+#   tall     `safire run` for TALL_DURATION (default 0.3 s) in a column twice as tall (0.24 m,
+#            12 x 12 x 60 cells), into tall/: whether the plug breaks up given room to rise
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
 #            over 0.35 s)
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
@@ -31,7 +33,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${1:-$root/build/beda}" && pwd)
 shift || true
-stages=${*:-settle packing run perf nozzles umf}
+stages=${*:-settle packing run perf nozzles tall umf}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
@@ -78,6 +80,12 @@ for stage in $stages; do
             -e 's|^inlet = "distributor"|inlet = "nozzles"\nnozzle_count = 3 # per axis: 9\nnozzle_width = 4.2e-3 # m|' \
             "$scene" > "$out/nozzles/scene.toml"
         job nozzles run "$out/nozzles/scene.toml" --duration "${NOZZLE_DURATION:-0.15}" ;;
+    tall)
+        mkdir -p "$out/tall"
+        cp "$out/settled.bed" "$out/tall/"
+        sed -e "s|^directory = .*|directory = \"$out/tall\"|" -e 's|^height = 0.12 |height = 0.24 |' \
+            -e 's|^cells = \[12, 12, 30\]|cells = [12, 12, 60]|' "$scene" > "$out/tall/scene.toml"
+        job tall run "$out/tall/scene.toml" --duration "${TALL_DURATION:-0.3}" ;;
     umf) job umf umf "$scene" ;;
     *) echo "unknown stage '$stage'" >&2; exit 2 ;;
     esac
