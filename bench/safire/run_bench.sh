@@ -5,6 +5,7 @@
 # interleaved and repeated so that a changing machine load hits both alike.
 #
 #   bench/safire/run_bench.sh [SAFIRE_BINARY] [REPEATS]
+#   (SAFIRE_BENCH_BEDS="14k" runs one bed only; SAFIRE_BENCH_DIR is the work directory)
 #
 # Prints one line per run: code, particles, workers, particle-steps/s, peak memory (sum of the
 # processes' maximum resident sizes, from /usr/bin/time), the load average before the run.
@@ -29,7 +30,7 @@ number() { # key from `safire check --json`
 }
 
 printf "%-7s %9s %7s %14s %12s %6s\n" code particles workers steps_per_s peak_MiB load
-for bed in 14k 150k; do
+for bed in ${SAFIRE_BENCH_BEDS:-14k 150k}; do
     scene=$here/bed_$bed.toml
     steps=$([ "$bed" = 14k ] && echo 2000 || echo 300)
     [ -f "safire-out/bench_$bed/settled.bed" ] \

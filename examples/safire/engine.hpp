@@ -435,6 +435,11 @@ private:
     }
 
     void compute_forces();
+    // One slot's force, torques and history (and a solid law's necks): the force loop's body,
+    // flattened so that everything it calls is inlined (core/inline.hpp).
+    COHESIVE_FLATTEN void pair_slot_force(std::int64_t k, double dt,
+                                          const cohesive::SinteringStep& sintering);
+    COHESIVE_FLATTEN void wall_slot_force(std::int64_t k, double dt);
     // Liquid laws: forms and ruptures bridges, serially in slot order (see the top).
     void update_liquid_bridges() requires liquid;
     void restore_films(const std::vector<Units>& units, double quantum) requires liquid;
@@ -621,42 +626,51 @@ void Engine<Dim, Law>::compute_forces() {
 #pragma omp parallel if (parallel())
     {
 #pragma omp for schedule(static) nowait
-        for (std::int64_t k = 0; k < pairs; ++k) {
-            const std::uint32_t i = pair_i(k), j = pair_j(k);
-            // Without a bridge (always, for a dry law) a slot acts only in contact: skip the
-            // geometry of the rest. Its history is that of no contact and no bridge (the law
-            // would reset it so, but for the energy a rupture released, which is not read here).
-            const double touch = r_[i] + r_[j];
-            if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch) {
-                pair_history_[k] = History{};
-                pair_force_[k] = Vec::Zero();
-                pair_torque_i_[k] = cohesive::zero_spin<Dim>();
-                pair_torque_j_[k] = cohesive::zero_spin<Dim>();
-                continue;
-            }
-            const auto c = contact_between(i, j);
-            const auto out = particle_law_.interact(c, pair_history_[k], dt);
-            if constexpr (solid)
-                if (sintering.temperature > 0.0)
-                    particle_law_.update(c, pair_history_[k], sintering, out);
-            pair_force_[k] = out.force;
-            pair_torque_i_[k] = out.torque_i;
-            pair_torque_j_[k] = out.torque_j;
-        }
+        for (std::int64_t k = 0; k < pairs; ++k)
+            pair_slot_force(k, dt, sintering);
 #pragma omp for schedule(static)
-        for (std::int64_t k = 0; k < walls; ++k) {
-            const auto c = wall_contact(k);
-            if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
-                wall_history_[k] = History{};
-                wall_force_[k] = Vec::Zero();
-                wall_torque_[k] = cohesive::zero_spin<Dim>();
-                continue;
-            }
-            const auto out = wall_law_.interact(c, wall_history_[k], dt);
-            wall_force_[k] = out.force;
-            wall_torque_[k] = out.torque_i;
-        }
+        for (std::int64_t k = 0; k < walls; ++k)
+            wall_slot_force(k, dt);
     }
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
+                                       const cohesive::SinteringStep& sintering) {
+    const std::uint32_t i = pair_i(k), j = pair_j(k);
+    // Without a bridge (always, for a dry law) a slot acts only in contact: skip the geometry
+    // of the rest. Its history is that of no contact and no bridge (the law would reset it so,
+    // but for the energy a rupture released, which is not read here).
+    const double touch = r_[i] + r_[j];
+    if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch) {
+        pair_history_[k] = History{};
+        pair_force_[k] = Vec::Zero();
+        pair_torque_i_[k] = cohesive::zero_spin<Dim>();
+        pair_torque_j_[k] = cohesive::zero_spin<Dim>();
+        return;
+    }
+    const auto c = contact_between(i, j);
+    const auto out = particle_law_.interact(c, pair_history_[k], dt);
+    if constexpr (solid)
+        if (sintering.temperature > 0.0)
+            particle_law_.update(c, pair_history_[k], sintering, out);
+    pair_force_[k] = out.force;
+    pair_torque_i_[k] = out.torque_i;
+    pair_torque_j_[k] = out.torque_j;
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
+    const auto c = wall_contact(k);
+    if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
+        wall_history_[k] = History{};
+        wall_force_[k] = Vec::Zero();
+        wall_torque_[k] = cohesive::zero_spin<Dim>();
+        return;
+    }
+    const auto out = wall_law_.interact(c, wall_history_[k], dt);
+    wall_force_[k] = out.force;
+    wall_torque_[k] = out.torque_i;
 }
 
 template <int Dim, class Law>

@@ -4,11 +4,19 @@
 // them out of line, which costs the caller the inlined code's dead-code elimination (energies it
 // does not read) and a return of the responses through memory; forcing them inline makes a composed
 // law cost what a hand-written kernel does (bench/dry_laws.cpp).
+//
+// COHESIVE_FLATTEN: for a DEM code's own per-contact function (one slot of its force loop).
+// Every call inside it is inlined, down to Eigen's operators: in a large loop body the compiler's
+// growth limits otherwise leave small callees (Contact::tangential_velocity, Eigen's -=, the
+// Interaction's constructor) out of line, about 8 % of safire's force loop.
 
 #if defined(__GNUC__) || defined(__clang__)
 #define COHESIVE_HOT_INLINE [[gnu::always_inline]] inline
+#define COHESIVE_FLATTEN [[gnu::flatten]]
 #elif defined(_MSC_VER)
 #define COHESIVE_HOT_INLINE __forceinline
+#define COHESIVE_FLATTEN
 #else
 #define COHESIVE_HOT_INLINE inline
+#define COHESIVE_FLATTEN
 #endif
