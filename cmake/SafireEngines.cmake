@@ -12,6 +12,13 @@ if(NOT TARGET safire_engines)
     target_link_libraries(safire_engines PUBLIC cohesive::cohesive tomlplusplus::tomlplusplus
                                                 OpenMP::OpenMP_CXX
                                          PRIVATE cohesive_warnings)
+    # Every engine's force loop inlines its whole law (core/inline.hpp). With four engines a
+    # file, GCC's default unit growth limit (40 %) is reached and Coulomb's Eigen operators stay
+    # out of line (4 % of a dry 3D bed's run). No errno from sqrt: the engine checks for NaN
+    # itself, and sqrt becomes one instruction with no branch to libm.
+    target_compile_options(safire_engines PRIVATE
+                           $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=100>
+                           $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
     # Everything else sees the engines as extern templates (engine_instances.hpp).
     target_compile_definitions(safire_engines PUBLIC SAFIRE_SEPARATE_ENGINES)
 endif()

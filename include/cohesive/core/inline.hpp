@@ -6,9 +6,11 @@
 // law cost what a hand-written kernel does (bench/dry_laws.cpp).
 //
 // COHESIVE_FLATTEN: for a DEM code's own per-contact function (one slot of its force loop).
-// Every call inside it is inlined, down to Eigen's operators: in a large loop body the compiler's
-// growth limits otherwise leave small callees (Contact::tangential_velocity, Eigen's -=, the
-// Interaction's constructor) out of line, about 8 % of safire's force loop.
+// Every call inside it is inlined, down to Eigen's operators, where the compiler's size limits
+// would leave small callees out of line (safire's 3D dry bed: 6.6 % fewer instructions per
+// step). A file that instantiates many laws can still reach GCC's limit on the growth of the
+// whole file (--param inline-unit-growth, 40 % by default); safire raises it for its engines
+// (cmake/SafireEngines.cmake).
 
 #if defined(__GNUC__) || defined(__clang__)
 #define COHESIVE_HOT_INLINE [[gnu::always_inline]] inline
