@@ -19,6 +19,23 @@ if(NOT TARGET safire_engines)
     target_compile_options(safire_engines PRIVATE
                            $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=100>
                            $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+    # With AVX2 and FMA where the building machine has them (safire is built where it runs):
+    # the 3D force loop gains 13 % (docs/performance.md, safire-dem). Not -march=native: its
+    # AVX-512 paths make GCC 12 warn inside its own intrinsics headers (maybe-uninitialized),
+    # which would turn a build red on some machines only. PUBLIC, so that every file that sees
+    # the engines' inline functions is compiled alike. The library leaves the choice to its users.
+    option(SAFIRE_AVX2 "Compile safire with -mavx2 -mfma when the building CPU has them" ON)
+    if(SAFIRE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+        include(CheckCXXSourceRuns)
+        set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+        set(_cpu_check "int main() { __builtin_cpu_init(); return !(__builtin_cpu_supports(\"avx2\")
+                        && __builtin_cpu_supports(\"fma\")); }")
+        check_cxx_source_runs("${_cpu_check}" SAFIRE_CPU_HAS_AVX2_FMA)
+        unset(CMAKE_REQUIRED_FLAGS)
+        if(SAFIRE_CPU_HAS_AVX2_FMA)
+            target_compile_options(safire_engines PUBLIC -mavx2 -mfma)
+        endif()
+    endif()
     # Everything else sees the engines as extern templates (engine_instances.hpp).
     target_compile_definitions(safire_engines PUBLIC SAFIRE_SEPARATE_ENGINES)
 endif()

@@ -79,7 +79,7 @@ COHESIVE_HOT_INLINE Contact<Dim> sphere_sphere(const Vec<Dim>& xi, const Vec<Dim
     const Vec<Dim> d = xj - xi;
     const double distance = d.norm();
     Contact<Dim> c;
-    c.normal = d / distance;
+    c.normal = d * (1.0 / distance); // one division, not Dim
     c.gap = distance - ri - rj;
     c.radius_i = ri;
     c.radius_j = rj;
