@@ -165,8 +165,8 @@ public:
     }
     const History& wall_history(std::size_t k) const { return wall_history_[k]; }
     // The force the slot put on its particle i in the last step (N).
-    const Vec& pair_force(std::size_t k) const { return pair_force_[k]; }
-    const Vec& wall_force(std::size_t k) const { return wall_force_[k]; }
+    const Vec& pair_force(std::size_t k) const { return pair_out_[k].force; }
+    const Vec& wall_force(std::size_t k) const { return wall_out_[k].force; }
 
     cohesive::Contact<Dim> pair_contact(std::size_t k) const {
         return contact_between(pair_i(k), pair_j(k));
@@ -403,11 +403,8 @@ private:
     void rebuild();
 
     void resize_slots() {
-        pair_force_.resize(pair_key_.size());
-        pair_torque_i_.resize(pair_key_.size());
-        pair_torque_j_.resize(pair_key_.size());
-        wall_force_.resize(wall_key_.size());
-        wall_torque_.resize(wall_key_.size());
+        pair_out_.resize(pair_key_.size());
+        wall_out_.resize(wall_key_.size());
     }
 
     // CSR indices: each particle's pair slots as i (a contiguous range, the list is sorted by
@@ -448,17 +445,17 @@ private:
         Vec f = Vec::Zero();
         Spin t = cohesive::zero_spin<Dim>();
         for (std::uint32_t k = pair_first_[p]; k < pair_first_[p + 1]; ++k) {
-            f += pair_force_[k];
-            t += pair_torque_i_[k];
+            f += pair_out_[k].force;
+            t += pair_out_[k].torque_i;
         }
         for (std::uint32_t s = j_first_[p]; s < j_first_[p + 1]; ++s) {
-            const std::uint32_t k = j_slots_[s];
-            f -= pair_force_[k];
-            t += pair_torque_j_[k];
+            const PairOut& o = pair_out_[j_slots_[s]];
+            f -= o.force;
+            t += o.torque_j;
         }
         for (std::uint32_t k = wall_first_[p]; k < wall_first_[p + 1]; ++k) {
-            f += wall_force_[k];
-            t += wall_torque_[k];
+            f += wall_out_[k].force;
+            t += wall_out_[k].torque;
         }
         f_[p] = f;
         t_[p] = t;
@@ -475,8 +472,19 @@ private:
     // contact slots, sorted by key = (i << 32) | j, and (particle << 32) | wall
     std::vector<std::uint64_t> pair_key_, wall_key_;
     std::vector<History> pair_history_, wall_history_;
-    std::vector<Vec> pair_force_, wall_force_;
-    std::vector<Spin> pair_torque_i_, pair_torque_j_, wall_torque_;
+    // What each slot put on its particles in the last step. One record per slot: the gather
+    // reads a pair's force with i's or j's torque from one place (1.0x at 14 000 particles,
+    // faster at 150 000, where the reads by j miss the cache; docs/performance.md, safire-dem).
+    struct PairOut {
+        Vec force = Vec::Zero(); // on i; j gets -force
+        Spin torque_i = cohesive::zero_spin<Dim>(), torque_j = cohesive::zero_spin<Dim>();
+    };
+    struct WallOut {
+        Vec force = Vec::Zero();
+        Spin torque = cohesive::zero_spin<Dim>();
+    };
+    std::vector<PairOut> pair_out_;
+    std::vector<WallOut> wall_out_;
     std::vector<std::uint32_t> pair_first_, j_first_, j_slots_, wall_first_;
 
     [[no_unique_address]] Films films_ = dry_films();
@@ -644,9 +652,7 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
     const double touch = r_[i] + r_[j];
     if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch) {
         pair_history_[k] = History{};
-        pair_force_[k] = Vec::Zero();
-        pair_torque_i_[k] = cohesive::zero_spin<Dim>();
-        pair_torque_j_[k] = cohesive::zero_spin<Dim>();
+        pair_out_[k] = PairOut{};
         return;
     }
     const auto c = contact_between(i, j);
@@ -654,9 +660,7 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
     if constexpr (solid)
         if (sintering.temperature > 0.0)
             particle_law_.update(c, pair_history_[k], sintering, out);
-    pair_force_[k] = out.force;
-    pair_torque_i_[k] = out.torque_i;
-    pair_torque_j_[k] = out.torque_j;
+    pair_out_[k] = PairOut{out.force, out.torque_i, out.torque_j};
 }
 
 template <int Dim, class Law>
@@ -664,13 +668,11 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
     const auto c = wall_contact(k);
     if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
         wall_history_[k] = History{};
-        wall_force_[k] = Vec::Zero();
-        wall_torque_[k] = cohesive::zero_spin<Dim>();
+        wall_out_[k] = WallOut{};
         return;
     }
     const auto out = wall_law_.interact(c, wall_history_[k], dt);
-    wall_force_[k] = out.force;
-    wall_torque_[k] = out.torque_i;
+    wall_out_[k] = WallOut{out.force, out.torque_i};
 }
 
 template <int Dim, class Law>
