@@ -384,7 +384,7 @@ private:
     // New sorted keys; the histories of the keys both lists hold are carried over, and
     // drop(key, history) is called for each old key that is not.
     template <class Drop>
-    static void merge(const std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& old_keys,
+    static void merge(std::vector<std::uint64_t> keys, std::vector<std::uint64_t>& old_keys,
                       std::vector<History>& histories, Drop&& drop) {
         std::vector<History> merged(keys.size());
         std::size_t o = 0;
@@ -396,15 +396,27 @@ private:
         }
         for (; o < old_keys.size(); ++o)
             drop(old_keys[o], histories[o]);
-        old_keys = keys;
+        old_keys = std::move(keys);
         histories.swap(merged);
     }
 
     void rebuild();
 
+    // Every slot's record is rewritten by the next force pass, so a record array that must grow
+    // is freed before it is reallocated: a vector's own growth would hold the old and the new
+    // array at once (12-24 MiB more peak memory at 150 000 particles). The headroom spares the
+    // rebuilds of a bed whose slot count creeps up a reallocation each.
+    template <class Record>
+    static void resize_records(std::vector<Record>& records, std::size_t n) {
+        if (n > records.capacity()) {
+            records = {};
+            records.reserve(n + n / 16);
+        }
+        records.resize(n);
+    }
     void resize_slots() {
-        pair_out_.resize(pair_key_.size());
-        wall_out_.resize(wall_key_.size());
+        resize_records(pair_out_, pair_key_.size());
+        resize_records(wall_out_, wall_key_.size());
     }
 
     // CSR indices: each particle's pair slots as i (a contiguous range, the list is sorted by
@@ -584,10 +596,12 @@ void Engine<Dim, Law>::rebuild() {
         }
     }
     std::vector<std::uint64_t> keys;
-    for (const auto& f : found)
+    for (auto& f : found) {
         keys.insert(keys.end(), f.begin(), f.end());
+        f = {}; // freed before the merge allocates (peak memory)
+    }
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
-    merge(keys, pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
+    merge(std::move(keys), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
             const auto i = static_cast<std::uint32_t>(k >> 32), j = static_cast<std::uint32_t>(k);
             if (bridged(h))
@@ -603,7 +617,7 @@ void Engine<Dim, Law>::rebuild() {
                 wall_keys.push_back(
                     key(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)));
         }
-    merge(wall_keys, wall_key_, wall_history_, [&](std::uint64_t k, History& h) {
+    merge(std::move(wall_keys), wall_key_, wall_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
             const auto p = static_cast<std::uint32_t>(k >> 32);
             if (bridged(h))
