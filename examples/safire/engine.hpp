@@ -485,8 +485,8 @@ private:
     std::vector<std::uint64_t> pair_key_, wall_key_;
     std::vector<History> pair_history_, wall_history_;
     // What each slot put on its particles in the last step. One record per slot: the gather
-    // reads a pair's force with i's or j's torque from one place (1.0x at 14 000 particles,
-    // faster at 150 000, where the reads by j miss the cache; docs/performance.md, safire-dem).
+    // reads a pair's force with i's or j's torque from one place (0.97x at 14 000 particles,
+    // 1.05x at 150 000, where the reads by j miss the cache; docs/performance.md, safire-dem).
     struct PairOut {
         Vec force = Vec::Zero(); // on i; j gets -force
         Spin torque_i = cohesive::zero_spin<Dim>(), torque_j = cohesive::zero_spin<Dim>();
