@@ -16,9 +16,15 @@ if(NOT TARGET safire_engines)
     # file, GCC's default unit growth limit (40 %) is reached and Coulomb's Eigen operators stay
     # out of line (4 % of a dry 3D bed's run). No errno from sqrt: the engine checks for NaN
     # itself, and sqrt becomes one instruction with no branch to libm.
+    # The sanitizer build turns the unit growth off: it is for speed, and it costs that build
+    # 2x the compile time of these files (CI's 30 minutes).
+    option(SAFIRE_INLINE_UNIT_GROWTH "Let GCC inline more in the engine files (speed)" ON)
     target_compile_options(safire_engines PRIVATE
-                           $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=100>
                            $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+    if(SAFIRE_INLINE_UNIT_GROWTH)
+        target_compile_options(safire_engines PRIVATE
+                               $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=100>)
+    endif()
     # With AVX2 and FMA where the building machine has them (safire is built where it runs):
     # the 3D force loop gains 13 % (docs/performance.md, safire-dem). Not -march=native: its
     # AVX-512 paths make GCC 12 warn inside its own intrinsics headers (maybe-uninitialized),

@@ -8,6 +8,11 @@ add_library(cohesive_catch_main STATIC support/catch_main.cpp)
 target_link_libraries(cohesive_catch_main PUBLIC Catch2::Catch2 cohesive::cohesive
                       INTERFACE cohesive_warnings)
 target_include_directories(cohesive_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# Catch2's runner is not code under test: built at -O1 without debug information or sanitizer
+# instrumentation, it compiles in 15 s instead of 20 s (Release) and 120 s (ASan + UBSan -O2 -g).
+# The tests' own copies of Catch2's inline functions stay instrumented.
+target_compile_options(cohesive_catch_main
+                       PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-O1 -g0 -fno-sanitize=all>)
 
 # Every folder below tests/ that holds .cpp files becomes one test program, named after its path
 # (tests/bridge/liquid -> test_bridge_liquid), so a new folder needs no edit here.
