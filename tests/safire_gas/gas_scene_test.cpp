@@ -57,3 +57,34 @@ TEST_CASE("[gas]: bad tables are refused with the key named") {
                           scene_with_gas("[gas]\ncells = [41, 105]\n[gas.pulse]\nperiod = 1.0\n")),
                       Catch::Contains("gas.pulse.velocity"));
 }
+
+TEST_CASE("[gas]: start_up_time raises u0 linearly from zero, for run and umf alike") {
+    const auto s = scene_with_gas("[gas]\ncells = [41, 105]\ninlet = \"nozzles\"\n"
+                                  "superficial_velocity = 1.2\nstart_up_time = 0.2\n"
+                                  "[gas.umf]\nstart_velocity = 1.0\nhold = 0.5\nramp = 1.0\n");
+    const auto g = gas::read_gas_scene(s);
+    const auto run = g.run_schedule();
+    CHECK(run.at(0.0) == 0.0);
+    CHECK(run.at(0.05) == Approx(0.3));
+    CHECK(run.at(0.2) == Approx(1.2));
+    CHECK(run.at(10.0) == 1.2);
+    // What the plate delivers follows the same rise.
+    CHECK(g.inflow_plan<2>(s, run).nozzle_superficial.at(0.1) == Approx(0.6));
+    const auto umf = g.umf_schedule();
+    CHECK(umf.at(0.1) == Approx(0.5));
+    CHECK(umf.at(0.4) == 1.0);
+    CHECK(umf.at(1.0) == Approx(0.5));
+    CHECK(umf.at(2.0) == 0.0);
+    // Without the key the run starts at full velocity, as before.
+    CHECK(gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\n"
+                                             "superficial_velocity = 1.2\n"))
+              .run_schedule()
+              .at(0.0) == 1.2);
+    CHECK_THROWS_WITH(
+        gas::read_gas_scene(scene_with_gas(
+            "[gas]\ncells = [41, 105]\nstart_up_time = 1.0\n[gas.umf]\nhold = 0.5\n")),
+        Catch::Contains("gas.start_up_time"));
+    CHECK_THROWS_WITH(
+        gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\nstart_up_time = -1.0\n")),
+        Catch::Contains("gas.start_up_time"));
+}

@@ -18,6 +18,9 @@
 #            derived from bed_a.toml with sed; the settled bed copied)
 #   tall     `safire run` for TALL_DURATION (default 0.3 s) in a column twice as tall (0.24 m,
 #            12 x 12 x 60 cells), into tall/: whether the plug breaks up given room to rise
+#   rise     `safire run` for RISE_DURATION (default 0.8 s) with u0 raised from zero over
+#            RISE_TIME (default 0.4 s; [gas] start_up_time) instead of switched on at once, into
+#            rise/: whether the bed then bubbles as a whole instead of lifting as one plug
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
 #            over 0.35 s)
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
@@ -33,7 +36,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${1:-$root/build/beda}" && pwd)
 shift || true
-stages=${*:-settle packing run perf nozzles tall umf}
+stages=${*:-settle packing run perf nozzles tall rise umf}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
@@ -86,6 +89,14 @@ for stage in $stages; do
         sed -e "s|^directory = .*|directory = \"$out/tall\"|" -e 's|^height = 0.12 |height = 0.24 |' \
             -e 's|^cells = \[12, 12, 30\]|cells = [12, 12, 60]|' "$scene" > "$out/tall/scene.toml"
         job tall run "$out/tall/scene.toml" --duration "${TALL_DURATION:-0.3}" ;;
+    rise)
+        mkdir -p "$out/rise"
+        cp "$out/settled.bed" "$out/rise/"
+        sed -e "s|^directory = .*|directory = \"$out/rise\"|" \
+            -e "s|^step_ratio = 10|step_ratio = 10\nstart_up_time = ${RISE_TIME:-0.4} # s|" \
+            -e "s|^hold = 0.1 |hold = ${RISE_TIME:-0.4} |" \
+            "$scene" > "$out/rise/scene.toml"
+        job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-0.8}" ;;
     umf) job umf umf "$scene" ;;
     *) echo "unknown stage '$stage'" >&2; exit 2 ;;
     esac

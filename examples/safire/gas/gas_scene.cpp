@@ -24,9 +24,9 @@ GasScene read_gas_scene(const Scene& scene) {
     const TableReader k(&*scene.gas, "gas", file,
                         {"cells", "depth", "density", "viscosity", "drag", "inlet",
                          "superficial_velocity", "nozzle_count", "nozzle_width",
-                         "background_velocity", "step_ratio", "min_voidage", "max_iterations",
-                         "tolerance", "pressure_relaxation", "velocity_relaxation", "pulse",
-                         "umf"});
+                         "background_velocity", "step_ratio", "start_up_time", "min_voidage",
+                         "max_iterations", "tolerance", "pressure_relaxation",
+                         "velocity_relaxation", "pulse", "umf"});
     GasScene g;
     const int dim = scene.dimension;
 
@@ -77,6 +77,7 @@ GasScene read_gas_scene(const Scene& scene) {
             k.forbid(key, "only with inlet = \"nozzles\"");
     }
     g.step_ratio = static_cast<int>(k.integer("step_ratio", 10, 1, 100000));
+    g.start_up_time = k.number("start_up_time", 0.0, 0.0, inf, false, "s");
     g.min_voidage = k.number("min_voidage", 0.25, 0.0, 1.0, true, "(-)");
     g.solver.max_iterations =
         static_cast<int>(k.integer("max_iterations", g.solver.max_iterations, 1, 10000));
@@ -101,6 +102,11 @@ GasScene read_gas_scene(const Scene& scene) {
         g.umf_start_velocity = uk.number("start_velocity", 1.2, 0.0, 100.0, true, "m/s");
         g.umf_hold = uk.number("hold", 0.5, 0.0, inf, false, "s");
         g.umf_ramp = uk.number("ramp", 13.0, 0.0, inf, true, "s");
+        if (g.start_up_time > g.umf_hold)
+            throw scene_error(
+                file + ": gas.umf.hold = " + std::to_string(g.umf_hold) +
+                " s is shorter than gas.start_up_time = " + std::to_string(g.start_up_time) +
+                " s (the bed must reach start_velocity before the ramp down)");
     }
     return g;
 }

@@ -14,6 +14,7 @@
 //   nozzle_width = 3.7e-3        # m
 //   background_velocity = 0.0    # m/s through the porous plate besides the nozzles
 //   step_ratio = 10              # particle steps per gas step
+//   start_up_time = 0.0          # s: u0 rises linearly from zero over it (run and umf)
 //   [gas.pulse]                  # optional: a jet through the centre for single bubbles
 //   velocity = 10.0, period = 0.5, duration = 0.1, width = 3.7e-3
 //   [gas.umf]                    # `safire umf`: u0 held, then decreased linearly to zero
@@ -44,6 +45,7 @@ struct GasScene {
     double pulse_velocity = 0.0, pulse_period = 0.0, pulse_duration = 0.0, pulse_width = 0.0;
     bool pulse = false;
     int step_ratio = 10;
+    double start_up_time = 0.0;
     double min_voidage = 0.25;
     SimpleSettings solver{};
     double umf_start_velocity = 0.0, umf_hold = 0.0, umf_ramp = 0.0;
@@ -52,6 +54,14 @@ struct GasScene {
     // The plate's inflow, with the inlet velocity following `inlet` (m/s against time).
     template <int Dim>
     InflowPlan<Dim> inflow_plan(const Scene& s, const VelocitySchedule& inlet) const;
+    // The inlet's velocity for `safire run` (u0 held) and `safire umf` (held, then decreased),
+    // both after the start-up rise.
+    VelocitySchedule run_schedule() const {
+        return {superficial_velocity, 0.0, 0.0, start_up_time};
+    }
+    VelocitySchedule umf_schedule() const {
+        return {umf_start_velocity, umf_hold, umf_ramp, start_up_time};
+    }
     template <int Dim>
     StaggeredGrid<Dim> grid(const Scene& s) const;
 };

@@ -18,13 +18,18 @@ namespace safire::gas {
 
 // A superficial velocity held at `initial` (m/s) until `hold_time` (s), then, if `ramp_time` is
 // positive, decreased linearly to zero over `ramp_time`: the thesis' u_mf experiment ("u0 was
-// decreased gradually from 1.2 m/s to zero in about 13 s", 3.3.1).
+// decreased gradually from 1.2 m/s to zero in about 13 s", 3.3.1). If `rise_time` is positive,
+// the velocity first rises linearly from zero to `initial` over it (s, inside the hold), so a
+// packed bed is not struck by the full flow at once.
 struct VelocitySchedule {
     double initial = 0.0;
     double hold_time = 0.0;
     double ramp_time = 0.0;
+    double rise_time = 0.0;
 
     double at(double t) const {
+        if (t < rise_time)
+            return initial * std::max(0.0, t / rise_time);
         if (ramp_time <= 0.0 || t <= hold_time)
             return initial;
         return initial * std::max(0.0, 1.0 - (t - hold_time) / ramp_time);

@@ -41,8 +41,7 @@ std::string run_bed(const std::vector<std::string>& args) {
         using Engine = std::decay_t<decltype(engine)>;
         const BedSummary at_start = summarize(engine);
         return gas::with_drag(g, [&](auto drag) {
-            gas::FluidizedBed bed(engine, scene, g, gas::VelocitySchedule{g.superficial_velocity},
-                                  drag);
+            gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
             const auto wall0 = std::chrono::steady_clock::now();
             Progress progress("run", 0.0, duration, 0);
             int vtk = 0, png = 0;

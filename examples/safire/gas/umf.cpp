@@ -30,7 +30,7 @@ std::string run_umf(const std::vector<std::string>& args) {
                           ": missing table [gas.umf] (start_velocity, hold, ramp)");
     const auto out = scene.output_directory;
     std::filesystem::create_directories(out);
-    const gas::VelocitySchedule schedule{g.umf_start_velocity, g.umf_hold, g.umf_ramp};
+    const gas::VelocitySchedule schedule = g.umf_schedule();
     const double t_end = g.umf_hold + g.umf_ramp;
     return with_engine(scene, [&](auto& engine) {
         start_from_bed(engine, scene);
