@@ -18,7 +18,7 @@
 #            derived from bed_a.toml with sed; the settled bed copied)
 #   tall     `safire run` for TALL_DURATION (default 0.3 s) in a column twice as tall (0.24 m,
 #            12 x 12 x 60 cells), into tall/: whether the plug breaks up given room to rise
-#   rise     `safire run` for RISE_DURATION (default 0.8 s) with u0 raised from zero over
+#   rise     `safire run` for RISE_DURATION (default 1.5 s) with u0 raised from zero over
 #            RISE_TIME (default 0.4 s; [gas] start_up_time) instead of switched on at once, into
 #            rise/: whether the bed then bubbles as a whole instead of lifting as one plug
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
@@ -96,7 +96,7 @@ for stage in $stages; do
             -e "s|^step_ratio = 10|step_ratio = 10\nstart_up_time = ${RISE_TIME:-0.4} # s|" \
             -e "s|^hold = 0.1 |hold = ${RISE_TIME:-0.4} |" \
             "$scene" > "$out/rise/scene.toml"
-        job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-0.8}" ;;
+        job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-1.5}" ;;
     umf) job umf umf "$scene" ;;
     *) echo "unknown stage '$stage'" >&2; exit 2 ;;
     esac
