@@ -83,7 +83,7 @@ TEST_CASE("[gas]: start_up_time raises u0 linearly from zero, for run and umf al
     CHECK_THROWS_WITH(
         gas::read_gas_scene(scene_with_gas(
             "[gas]\ncells = [41, 105]\nstart_up_time = 1.0\n[gas.umf]\nhold = 0.5\n")),
-        Catch::Contains("gas.start_up_time"));
+        Catch::Contains("gas.umf.hold = 0.5 s") && Catch::Contains("gas.start_up_time = 1 s"));
     CHECK_THROWS_WITH(
         gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\nstart_up_time = -1.0\n")),
         Catch::Contains("gas.start_up_time"));

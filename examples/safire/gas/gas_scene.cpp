@@ -102,11 +102,13 @@ GasScene read_gas_scene(const Scene& scene) {
         g.umf_start_velocity = uk.number("start_velocity", 1.2, 0.0, 100.0, true, "m/s");
         g.umf_hold = uk.number("hold", 0.5, 0.0, inf, false, "s");
         g.umf_ramp = uk.number("ramp", 13.0, 0.0, inf, true, "s");
-        if (g.start_up_time > g.umf_hold)
-            throw scene_error(
-                file + ": gas.umf.hold = " + std::to_string(g.umf_hold) +
-                " s is shorter than gas.start_up_time = " + std::to_string(g.start_up_time) +
-                " s (the bed must reach start_velocity before the ramp down)");
+        if (g.start_up_time > g.umf_hold) {
+            std::ostringstream why;
+            why << file << ": gas.umf.hold = " << g.umf_hold
+                << " s is shorter than gas.start_up_time = " << g.start_up_time
+                << " s (the bed must reach start_velocity before the ramp down)";
+            throw scene_error(why.str());
+        }
     }
     return g;
 }

@@ -13,6 +13,7 @@
 #include "fluidized_bed.hpp"
 #include "gas_output.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -70,8 +71,10 @@ std::string run_bed(const std::vector<std::string>& args) {
                 out / "pressure_drop.csv", out / "pressure_drop.png", 1, 3, "time (s)",
                 "bed pressure drop (Pa)", scene.file.filename().string() + ": bed pressure drop",
                 weight, "bed weight less buoyancy per area");
-            // Statistics over the second half: past the start-up from the settled bed.
-            const auto st = gas::pressure_statistics(bed.samples(), 0.5 * duration, duration);
+            // Statistics over the second half, and never inside the rise of u0: past the
+            // start-up from the settled bed.
+            const double statistics_from = std::max(0.5 * duration, g.start_up_time);
+            const auto st = gas::pressure_statistics(bed.samples(), statistics_from, duration);
             Report r;
             r.add("particles", static_cast<double>(engine.size()));
             r.add_text("contact_law", law_name_of(engine));
@@ -83,6 +86,7 @@ std::string run_bed(const std::vector<std::string>& args) {
             }
             r.add("simulated_time", engine.time(), "s");
             r.add("superficial_velocity", g.superficial_velocity, "m/s");
+            r.add("statistics_from", statistics_from, "s");
             r.add("mean_pressure_drop", st.mean, "Pa");
             r.add("pressure_drop_rms", st.rms, "Pa");
             r.add("bed_weight_per_area", weight, "Pa");
