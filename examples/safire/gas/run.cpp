@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace safire {
 namespace {
@@ -35,6 +36,13 @@ std::string run_bed(const std::vector<std::string>& args) {
     if (!(duration > 0.0))
         throw usage_error("option --duration: must be > 0 s");
     const gas::GasScene g = gas::read_gas_scene(scene);
+    // The statistics start after the rise of u0: a run that ends inside it would have none.
+    if (!(duration > g.start_up_time)) {
+        std::ostringstream why;
+        why << "option --duration: must be longer than gas.start_up_time (" << g.start_up_time
+            << " s)";
+        throw usage_error(why.str());
+    }
     const auto out = scene.output_directory;
     std::filesystem::create_directories(out);
     return with_engine(scene, [&](auto& engine) {
