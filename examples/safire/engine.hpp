@@ -291,12 +291,23 @@ public:
         }
         if constexpr (solid)
             a(temperature_, sintering_from_);
-        wall_reach_ = wall_reach();
         for (std::size_t p = 0; p < size(); ++p)
             check_inside(p, x_[p], r_[p]);
+        // The file's lists were built for its writer's skin and reach. They serve this engine
+        // as they are (so that a restart continues bit for bit) only if they hold every slot
+        // this engine's cutoff finds at the positions they were built at; else rebuild now.
+        reach_ = particle_law_.reach(largest_radius(), largest_radius());
+        wall_reach_ = wall_reach();
+        const auto holds = [](const std::vector<std::uint64_t>& list,
+                              const std::vector<std::uint64_t>& needed) {
+            return std::includes(list.begin(), list.end(), needed.begin(), needed.end());
+        };
         rebuild_indices();
         resize_slots();
         lists_valid_ = true;
+        if (!holds(pair_key_, pairs_within_cutoff(x_reference_)) ||
+            !holds(wall_key_, walls_within_cutoff(x_reference_)))
+            rebuild();
     }
 
 private:
@@ -401,6 +412,9 @@ private:
     }
 
     void rebuild();
+    // Sorted keys of the pair and wall slots within the cutoff (contact + reach + skin) at x.
+    std::vector<std::uint64_t> pairs_within_cutoff(std::span<const Vec> x) const;
+    std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
 
     // Every slot's record is rewritten by the next force pass, so a record array that must grow
     // is freed before it is reallocated: a vector's own growth would hold the old and the new
@@ -565,14 +579,11 @@ void Engine<Dim, Law>::start() {
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::rebuild() {
-    for (std::size_t p = 0; p < size(); ++p)
-        if (!std::isfinite(x_[p].squaredNorm()))
-            fail_non_finite(static_cast<std::int64_t>(p));
+std::vector<std::uint64_t> Engine<Dim, Law>::pairs_within_cutoff(std::span<const Vec> x) const {
     const double r_max = largest_radius();
     const double skin = config_.skin;
     CellGrid<Dim> grid(config_.lo, config_.hi, 2.0 * r_max + reach_ + skin);
-    grid.fill(x_);
+    grid.fill(x);
 
     const std::int64_t n = size();
     const int threads = parallel() ? omp_get_max_threads() : 1;
@@ -589,7 +600,7 @@ void Engine<Dim, Law>::rebuild() {
                 if (j <= i)
                     return;
                 const double cut = r_[i] + r_[j] + reach_ + skin;
-                if ((x_[j] - x_[i]).squaredNorm() < cut * cut)
+                if ((x[j] - x[i]).squaredNorm() < cut * cut)
                     mine.push_back(key(i, j));
             });
             std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
@@ -600,8 +611,28 @@ void Engine<Dim, Law>::rebuild() {
         keys.insert(keys.end(), f.begin(), f.end());
         f = {}; // freed before the merge allocates (peak memory)
     }
+    return keys;
+}
+
+template <int Dim, class Law>
+std::vector<std::uint64_t> Engine<Dim, Law>::walls_within_cutoff(std::span<const Vec> x) const {
+    std::vector<std::uint64_t> keys;
+    for (std::size_t p = 0; p < size(); ++p)
+        for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+            const auto& wall = config_.walls[w];
+            if ((x[p] - wall.point).dot(wall.normal) - r_[p] < wall_reach_ + config_.skin)
+                keys.push_back(key(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)));
+        }
+    return keys;
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::rebuild() {
+    for (std::size_t p = 0; p < size(); ++p)
+        if (!std::isfinite(x_[p].squaredNorm()))
+            fail_non_finite(static_cast<std::int64_t>(p));
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
-    merge(std::move(keys), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
+    merge(pairs_within_cutoff(x_), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
             const auto i = static_cast<std::uint32_t>(k >> 32), j = static_cast<std::uint32_t>(k);
             if (bridged(h))
@@ -609,15 +640,7 @@ void Engine<Dim, Law>::rebuild() {
         }
     });
 
-    std::vector<std::uint64_t> wall_keys;
-    for (std::size_t p = 0; p < size(); ++p)
-        for (std::size_t w = 0; w < config_.walls.size(); ++w) {
-            const auto& wall = config_.walls[w];
-            if ((x_[p] - wall.point).dot(wall.normal) - r_[p] < wall_reach_ + skin)
-                wall_keys.push_back(
-                    key(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)));
-        }
-    merge(std::move(wall_keys), wall_key_, wall_history_, [&](std::uint64_t k, History& h) {
+    merge(walls_within_cutoff(x_), wall_key_, wall_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
             const auto p = static_cast<std::uint32_t>(k >> 32);
             if (bridged(h))

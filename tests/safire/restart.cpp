@@ -75,6 +75,30 @@ TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit") {
     std::filesystem::remove(file);
 }
 
+TEST_CASE("a restart with a larger Verlet skin than the state's lists finds every contact") {
+    // The state's lists cover its own skin. Restarted with a skin five times larger, the engine
+    // would wait five times longer for its first rebuild and miss the contacts that form
+    // meanwhile; a run's result does not depend on the skin, so it must match the
+    // uninterrupted one bit for bit.
+    safire::Scene scene = safire::parse_scene(small_bed);
+    const auto file = std::filesystem::temp_directory_path() / "safire_test_restart_skin.state";
+    safire::with_engine(scene, [&](auto& run) {
+        safire::insert_particles(run, scene);
+        for (int s = 0; s < 400; ++s)
+            run.step();
+        safire::save_state(run, safire::law_name_of(run), file);
+        for (int s = 0; s < 400; ++s)
+            run.step();
+
+        safire::Scene wide = scene;
+        wide.skin_fraction = 5.0 * scene.skin_fraction;
+        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(wide, file, 400);
+        CHECK(restarted.rebuilds() < run.rebuilds()); // the wider skin rebuilt less often
+        CHECK(same_bits(run, restarted));
+    });
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("one and two threads give bit-identical runs") {
     // Enough particles and contacts for the loops to run in parallel.
     const safire::Scene scene = safire::parse_scene(R"(
