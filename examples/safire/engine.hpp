@@ -512,6 +512,8 @@ private:
     std::vector<PairOut> pair_out_;
     std::vector<WallOut> wall_out_;
     std::vector<std::uint32_t> pair_first_, j_first_, j_slots_, wall_first_;
+    // Liquid laws: per thread, the pair slots whose bridge may form or rupture this step.
+    std::vector<std::vector<std::uint32_t>> bridge_candidates_;
 
     [[no_unique_address]] Films films_ = dry_films();
     double temperature_ = 0.0;    // solid laws: 0 = not sintering
@@ -715,20 +717,34 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
 template <int Dim, class Law>
 void Engine<Dim, Law>::update_liquid_bridges() requires liquid {
     constexpr std::size_t part = BridgeParts<Law>::liquid_index;
-    const std::size_t pairs = pair_key_.size();
-    for (std::size_t k = 0; k < pairs; ++k) {
+    // A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: the slots clearly outside
+    // both skip the contact geometry (the margin keeps the test conservative; the part decides
+    // on the exact gap). The test reads only its own slot, so the slots that pass it are found
+    // in parallel, each thread's in a contiguous range; they are then updated serially in slot
+    // order, as the films they share require.
+    const auto may_change = [&](std::int64_t k) {
         const std::uint32_t i = pair_i(k), j = pair_j(k);
         const auto& bridge = std::get<part>(pair_history_[k].parts);
         const double touch = r_[i] + r_[j], distance2 = (x_[j] - x_[i]).squaredNorm();
-        // A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: the slots clearly
-        // outside both skip the contact geometry (the margin keeps the test conservative; the
-        // part decides on the exact gap).
         const double margin = 1e-9 * touch, held = touch + bridge.rupture_gap - margin;
-        if (bridge.bridged() ? distance2 < held * held
-                             : distance2 > (touch + margin) * (touch + margin))
-            continue;
-        particle_law_.update(pair_contact(k), pair_history_[k], films_, i, j);
+        return bridge.bridged() ? distance2 >= held * held
+                                : distance2 <= (touch + margin) * (touch + margin);
+    };
+    const std::int64_t pairs = pair_key_.size();
+    const int threads = parallel() ? omp_get_max_threads() : 1;
+    bridge_candidates_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        auto& mine = bridge_candidates_[static_cast<std::size_t>(t)];
+        mine.clear();
+        for (std::int64_t k = pairs * t / nt; k < pairs * (t + 1) / nt; ++k)
+            if (may_change(k))
+                mine.push_back(static_cast<std::uint32_t>(k));
     }
+    for (const auto& candidates : bridge_candidates_)
+        for (const std::uint32_t k : candidates)
+            particle_law_.update(pair_contact(k), pair_history_[k], films_, pair_i(k), pair_j(k));
     const std::size_t walls = wall_key_.size();
     for (std::size_t k = 0; k < walls; ++k)
         wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
