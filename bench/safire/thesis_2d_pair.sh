@@ -13,7 +13,8 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 safire=$(realpath "$1")
 out=$(mkdir -p "$2" && cd "$2" && pwd)
 threads=${THREADS:-2}
-export OMP_WAIT_POLICY=passive
+# OpenMP's default wait policy (waiting threads spin a while, then sleep): passive waiting cost
+# this bed 25 % on a quiet machine (docs/performance.md, safire-gas, day 6).
 for kind in dry wet; do
     sed "s|^directory = .*|directory = \"$out/$kind\"|" \
         "$root/examples/safire/scenes/thesis_2d_$kind.toml" > "$out/$kind.toml"

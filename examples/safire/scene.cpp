@@ -170,7 +170,7 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
 
     TableReader run(top_table(root, "run", file), "run", file, {"duration", "skin"});
     s.duration = run.number("duration", 1.0, 0.0, inf, true, "s");
-    s.skin_fraction = run.number("skin", 0.1, 0.0, 10.0, true, "x d_p");
+    s.skin_fraction = run.number("skin", s.dimension == 2 ? 0.5 : 0.3, 0.0, 10.0, true, "x d_p");
 
     TableReader output(top_table(root, "output", file), "output", file,
                        {"directory", "vtk_every", "csv_every", "png_every", "checkpoint_every"});

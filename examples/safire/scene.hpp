@@ -88,8 +88,11 @@ struct Scene {
     double insertion_speed = 0.1;   // amplitude of the random initial velocities (m/s)
 
     // [run]
-    double duration = 1.0;      // simulated time of a run (s)
-    double skin_fraction = 0.1; // Verlet skin / d_p, beyond the law's reach
+    double duration = 1.0; // simulated time of a run (s)
+    // Verlet skin / d_p, beyond the law's reach. Results do not depend on it, only the speed:
+    // default 0.5 in 2D and 0.3 in 3D, the fastest of 0.1-0.8 for bubbling beds
+    // (docs/performance.md, safire-gas, day 6).
+    double skin_fraction = 0.3;
 
     // [output]
     std::filesystem::path output_directory;

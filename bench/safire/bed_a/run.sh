@@ -42,7 +42,9 @@ safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
 duration=${DURATION:-0.5}
 threads=${THREADS:-2}
-export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=$threads
+# OpenMP's default wait policy (waiting threads spin a while, then sleep): on a quiet machine
+# passive waiting cost the 2D bed 25 % (docs/performance.md, safire-gas, day 6).
+export OMP_NUM_THREADS=$threads
 cd "$root"
 mkdir -p "$out"
 
