@@ -55,7 +55,11 @@ E restarted_run(const safire::Scene& scene, const std::filesystem::path& file, i
 
 } // namespace
 
-TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit") {
+TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit, also with a larger skin") {
+    // A run's result does not depend on the Verlet skin. The state's lists cover its own skin:
+    // restarted with a skin five times larger, the engine must rebuild them at once, or it
+    // misses the contacts that form before its first rebuild.
+    const double skin_factor = GENERATE(1.0, 5.0);
     const safire::Scene scene = safire::parse_scene(small_bed);
     const auto file = std::filesystem::temp_directory_path() / "safire_test_restart.state";
     safire::with_engine(scene, [&](auto& run) {
@@ -67,34 +71,14 @@ TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit") {
             run.step();
         REQUIRE(run.rebuilds() > 2);
 
-        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(scene, file, 400);
+        safire::Scene restart_scene = scene;
+        restart_scene.skin_fraction *= skin_factor;
+        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(restart_scene, file, 400);
         CHECK(restarted.steps() == run.steps());
         CHECK(restarted.time() == run.time());
         CHECK(same_bits(run, restarted));
-    });
-    std::filesystem::remove(file);
-}
-
-TEST_CASE("a restart with a larger Verlet skin than the state's lists finds every contact") {
-    // The state's lists cover its own skin. Restarted with a skin five times larger, the engine
-    // would wait five times longer for its first rebuild and miss the contacts that form
-    // meanwhile; a run's result does not depend on the skin, so it must match the
-    // uninterrupted one bit for bit.
-    safire::Scene scene = safire::parse_scene(small_bed);
-    const auto file = std::filesystem::temp_directory_path() / "safire_test_restart_skin.state";
-    safire::with_engine(scene, [&](auto& run) {
-        safire::insert_particles(run, scene);
-        for (int s = 0; s < 400; ++s)
-            run.step();
-        safire::save_state(run, safire::law_name_of(run), file);
-        for (int s = 0; s < 400; ++s)
-            run.step();
-
-        safire::Scene wide = scene;
-        wide.skin_fraction = 5.0 * scene.skin_fraction;
-        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(wide, file, 400);
-        CHECK(restarted.rebuilds() < run.rebuilds()); // the wider skin rebuilt less often
-        CHECK(same_bits(run, restarted));
+        if (skin_factor > 1.0)
+            CHECK(restarted.rebuilds() < run.rebuilds()); // the wider skin rebuilt less often
     });
     std::filesystem::remove(file);
 }
