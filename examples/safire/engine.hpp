@@ -293,6 +293,10 @@ public:
             a(temperature_, sintering_from_);
         for (std::size_t p = 0; p < size(); ++p)
             check_inside(p, x_[p], r_[p]);
+        if (x_reference_.size() != size()) { // saved before its first step: it has no lists
+            lists_valid_ = false;
+            return;
+        }
         // The file's lists were built for its writer's skin and reach. They serve this engine
         // as they are (so that a restart continues bit for bit) only if they hold every slot
         // this engine's cutoff finds at the positions they were built at; else rebuild now.

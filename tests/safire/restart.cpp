@@ -83,6 +83,23 @@ TEST_CASE("a restarted run reproduces the uninterrupted one bit for bit, also wi
     std::filesystem::remove(file);
 }
 
+TEST_CASE("a state saved before the first step restarts as the uninterrupted run") {
+    // Such a state has no neighbor lists yet: the restarted engine builds them as a new one does.
+    const safire::Scene scene = safire::parse_scene(small_bed);
+    const auto file =
+        std::filesystem::temp_directory_path() / "safire_test_restart_unstepped.state";
+    safire::with_engine(scene, [&](auto& run) {
+        safire::insert_particles(run, scene);
+        safire::save_state(run, safire::law_name_of(run), file);
+        for (int s = 0; s < 400; ++s)
+            run.step();
+        const auto restarted = restarted_run<std::decay_t<decltype(run)>>(scene, file, 400);
+        CHECK(restarted.steps() == run.steps());
+        CHECK(same_bits(run, restarted));
+    });
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("one and two threads give bit-identical runs") {
     // Enough particles and contacts for the loops to run in parallel.
     const safire::Scene scene = safire::parse_scene(R"(
