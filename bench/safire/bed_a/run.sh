@@ -25,7 +25,7 @@
 #            over 0.35 s)
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
 # repository root); each command's JSON to <stage>.json beside it, its progress to <stage>.err.
-# THREADS threads (default 2), nice 10, waiting threads yield (the machine is shared). The runs
+# THREADS threads (default 2), nice 10 (OpenMP's default wait policy since day 6). The runs
 # of docs/ ran `THREADS=1 run.sh build/beda umf` and `THREADS=1 run.sh build/beda run` side by side
 # (two single-thread jobs lose less to a loaded machine than one job's two threads waiting for
 # each other), then the nozzles stage beside run, then perf (PERF_DURATION=0.03) on 2 and on 1
