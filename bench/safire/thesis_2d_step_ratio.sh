@@ -2,16 +2,20 @@
 # Does the thesis' 2D bed (Mikami 1998, Table 3.1) depend on how often the gas steps? Runs the
 # dry and the wet bed (six nozzles, u0 = 1.2 m/s) for DURATION s (default 1.5) and `safire umf`
 # of the porous-plate bed (0.5 s hold, 6 s ramp) at gas step ratios of RATIOS (default "10 20 40"
-# particle steps per gas step), from the same settled beds. A long-run target (about 35 minutes
-# on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "Step ratio".
+# particle steps per gas step), from the same settled beds, with the gas coupled in the order
+# COUPLING (default "sequential", or "lagged"; examples/safire/gas/fluidized_bed.hpp). A
+# long-run target (about 35 minutes on 2 idle cores), not in ctest; docs/validation.md,
+# safire-gas, "Step ratio" and "Coupling order".
 #   bench/safire/thesis_2d_step_ratio.sh SAFIRE OUT_DIR
-# OUT_DIR/SCENE_rN.json holds each run's summary, OUT_DIR/results.md the table.
+# OUT_DIR/SCENE_rN[_lagged].json holds each run's summary, OUT_DIR/results[_lagged].md the table.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 safire=$(realpath "$1")
 out=$(mkdir -p "$2" && cd "$2" && pwd)
 threads=${THREADS:-2}
 ratios=${RATIOS:-10 20 40}
+coupling=${COUPLING:-sequential}
+suffix=$([ "$coupling" = sequential ] || echo "_$coupling")
 scenes="$root/examples/safire/scenes/thesis_2d_dry.toml $root/examples/safire/scenes/thesis_2d_wet.toml
         $root/examples/safire/gas/scenes/thesis_2d_porous.toml"
 for scene in $scenes; do
@@ -21,15 +25,16 @@ for scene in $scenes; do
     [ -f "$out/$name/settled.bed" ] ||
         "$safire" settle "$out/$name.toml" --threads "$threads" --json > "$out/${name}_settle.json"
     for r in $ratios; do
-        mkdir -p "$out/${name}_r$r"
-        cp "$out/$name/settled.bed" "$out/${name}_r$r/"
-        sed "s|^directory = .*|directory = \"$out/${name}_r$r\"|; s|^step_ratio = .*|step_ratio = $r|" \
-            "$scene" > "$out/${name}_r$r.toml"
+        run="$out/${name}_r$r$suffix"
+        mkdir -p "$run"
+        cp "$out/$name/settled.bed" "$run/"
+        sed "s|^directory = .*|directory = \"$run\"|; /^coupling = /d
+             s|^step_ratio = .*|step_ratio = $r\ncoupling = \"$coupling\"|" "$scene" > "$run.toml"
         if [ "$name" = thesis_2d_porous ]; then
-            "$safire" umf "$out/${name}_r$r.toml" --threads "$threads" --json > "$out/${name}_r$r.json"
+            "$safire" umf "$run.toml" --threads "$threads" --json > "$run.json"
         else
-            "$safire" run "$out/${name}_r$r.toml" --duration "${DURATION:-1.5}" --threads "$threads" \
-                --json > "$out/${name}_r$r.json"
+            "$safire" run "$run.toml" --duration "${DURATION:-1.5}" --threads "$threads" \
+                --json > "$run.json"
         fi
     done
 done
@@ -40,8 +45,8 @@ done
         name=$(basename "$scene" .toml)
         for r in $ratios; do
             jq -r --arg n "$name" --arg r "$r" '"| \($n) | \($r) | \(.pressure_drop_over_weight // "-") | \(.pressure_drop_rms // "-") | \(.umf // "-") | \(.plateau_pressure_drop // "-") | \(.wall_seconds_per_simulated_second // (.wall_time / .simulated_time)) | \(.gas_share_of_wall_time // "-") |"' \
-                "$out/${name}_r$r.json"
+                "$out/${name}_r$r$suffix.json"
         done
     done
-} > "$out/results.md"
-cat "$out/results.md"
+} > "$out/results$suffix.md"
+cat "$out/results$suffix.md"

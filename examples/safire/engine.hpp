@@ -48,6 +48,16 @@
 
 namespace safire {
 
+// The calling thread's share [begin, end) of n items in one contiguous range per thread of the
+// team, in thread order: what a loop whose per-thread results are later joined in order needs.
+struct ThreadRange {
+    std::int64_t begin, end;
+};
+inline ThreadRange thread_range(std::int64_t n) {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    return {n * t / nt, n * (t + 1) / nt};
+}
+
 // The box, its walls and the integration settings of an engine.
 template <int Dim>
 struct EngineConfig {
@@ -145,6 +155,8 @@ public:
         steps_ = 0;
     }
     void set_time_step(double dt) { config_.step = dt; }
+    // From how many particles on the loops run on all threads (EngineConfig).
+    void set_parallel_threshold(std::int64_t particles) { config_.parallel_threshold = particles; }
     void set_gravity(const Vec& g) { config_.gravity = g; }
     void set_velocity(std::size_t p, const Vec& v) { v_[p] = v; }
 
@@ -596,9 +608,8 @@ std::vector<std::uint64_t> Engine<Dim, Law>::pairs_within_cutoff(std::span<const
     std::vector<std::vector<std::uint64_t>> found(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        auto& mine = found[static_cast<std::size_t>(t)];
-        const std::int64_t begin = n * t / nt, end = n * (t + 1) / nt;
+        auto& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+        const auto [begin, end] = thread_range(n);
         for (std::int64_t p = begin; p < end; ++p) {
             const auto i = static_cast<std::uint32_t>(p);
             const std::size_t first = mine.size();
@@ -739,10 +750,10 @@ void Engine<Dim, Law>::update_liquid_bridges() requires liquid {
     bridge_candidates_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
-        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-        auto& mine = bridge_candidates_[static_cast<std::size_t>(t)];
+        auto& mine = bridge_candidates_[static_cast<std::size_t>(omp_get_thread_num())];
         mine.clear();
-        for (std::int64_t k = pairs * t / nt; k < pairs * (t + 1) / nt; ++k)
+        const auto [begin, end] = thread_range(pairs);
+        for (std::int64_t k = begin; k < end; ++k)
             if (may_change(k))
                 mine.push_back(static_cast<std::uint32_t>(k));
     }

@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <vector>
 
 using namespace safire;
 using namespace safire::gas;
@@ -39,11 +41,14 @@ double bed_height(const E& engine, double width, int columns) {
 
 TEST_CASE("fluidized bed: the mean pressure drop equals the bed's weight less buoyancy") {
     // u0 = 0.9 m/s: 1.3 times the thesis' computed u_mf (0.68 m/s), 1.6 times Wen-Yu's. The
-    // gas steps every 10 or every 40 particle steps (2.6e-4 or 1e-3 s): the result must not
-    // depend on it.
-    const int ratio = GENERATE(10, 40);
-    const Scene scene = parse_scene(small_bed(
-        1000, "superficial_velocity = 0.9\nstep_ratio = " + std::to_string(ratio) + "\n"));
+    // gas steps every 10 or every 40 particle steps (2.6e-4 or 1e-3 s), and the particles take
+    // the forces of the gas it leaves or, lagged, of the one before (1e-3 s older): the result
+    // must depend on neither.
+    const auto [ratio, coupling] =
+        GENERATE(table<int, std::string>({{10, "sequential"}, {40, "sequential"}, {40, "lagged"}}));
+    const Scene scene = parse_scene(
+        small_bed(1000, "superficial_velocity = 0.9\nstep_ratio = " + std::to_string(ratio) +
+                            "\ncoupling = \"" + coupling + "\"\n"));
     const GasScene g = read_gas_scene(scene);
     with_settled_bed(scene, [&](auto& engine, double t0) {
         with_drag(g, [&](auto drag) {
@@ -63,9 +68,9 @@ TEST_CASE("fluidized bed: the mean pressure drop equals the bed's weight less bu
             }
             fluid_force /= n * area;
             const auto st = pressure_statistics(bed.samples(), t0 + 0.15, t0 + 0.6);
-            INFO("step ratio " << ratio << ": mean " << st.mean << " Pa, rms " << st.rms
-                               << " Pa, weight " << bed.weight_per_area() << " Pa, fluid force "
-                               << fluid_force << " Pa");
+            INFO("step ratio " << ratio << ", " << coupling << ": mean " << st.mean << " Pa, rms "
+                               << st.rms << " Pa, weight " << bed.weight_per_area()
+                               << " Pa, fluid force " << fluid_force << " Pa");
             CHECK(st.mean == Approx(bed.weight_per_area()).epsilon(0.05));
             // What the gas loses the particles gain, in a moving bed too.
             CHECK(fluid_force == Approx(st.mean).epsilon(0.02));
@@ -99,6 +104,52 @@ TEST_CASE("packed bed below u_mf: the settled bed's drop is Ergun's for its own 
                                << ", Ergun " << ergun << " Pa, computed " << st.mean << " Pa");
             CHECK(st.mean == Approx(ergun).epsilon(0.05));
             CHECK(st.mean < 0.9 * bed.weight_per_area()); // not fluidized
+        });
+    });
+}
+
+TEST_CASE("lagged coupling: the gas steps beside the particles, bit for bit as on one thread") {
+    // The loops go parallel at any size, so that the particles step on one thread beside the
+    // gas and on two once it is done; on one thread the gas simply goes first.
+    const Scene scene = parse_scene(
+        small_bed(1000, "superficial_velocity = 0.9\nstep_ratio = 20\ncoupling = \"lagged\"\n"));
+    const GasScene g = read_gas_scene(scene);
+    const auto run_with = [&](int threads) {
+        std::vector<double> trace; // every pressure sample, then every coordinate
+        with_settled_bed(scene, [&](auto& engine, double t0) {
+            engine.set_parallel_threshold(0);
+            omp_set_num_threads(threads);
+            with_drag(g, [&](auto drag) {
+                FluidizedBed bed(engine, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+                bed.advance_to(t0 + 0.05);
+                for (const auto& s : bed.samples())
+                    trace.push_back(s.pressure_drop);
+                for (const auto& x : engine.positions())
+                    trace.insert(trace.end(), x.data(), x.data() + x.size());
+            });
+        });
+        return trace;
+    };
+    const auto one = run_with(1);
+    const auto two = run_with(2);
+    REQUIRE(one.size() == two.size());
+    long differ = 0;
+    for (std::size_t k = 0; k < one.size(); ++k)
+        differ += one[k] != two[k];
+    CHECK(differ == 0);
+}
+
+TEST_CASE("lagged coupling: an error on the particles' thread reaches the caller") {
+    const Scene scene = parse_scene(
+        small_bed(1000, "superficial_velocity = 0.9\nstep_ratio = 20\ncoupling = \"lagged\"\n"));
+    const GasScene g = read_gas_scene(scene);
+    with_settled_bed(scene, [&](auto& engine, double) {
+        omp_set_num_threads(2);
+        with_drag(g, [&](auto drag) {
+            FluidizedBed bed(engine, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+            bed.step(); // the first step is sequential; the next runs the gas beside the particles
+            engine.set_velocity(0, {0.0, std::nan("")}); // the particles' step must refuse it
+            CHECK_THROWS_WITH(bed.step(), Catch::Contains("particle 0 has a non-finite"));
         });
     });
 }

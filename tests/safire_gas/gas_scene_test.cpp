@@ -30,6 +30,9 @@ TEST_CASE("[gas]: the thesis' 2D bed reads as Table 3.1 says") {
     CHECK(g.gas.viscosity == 1.75e-5);
     CHECK(g.umf);
     CHECK(g.umf_ramp == 13.0);
+    CHECK(g.coupling == gas::CouplingOrder::sequential); // the thesis' order unless asked
+    CHECK(gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\ncoupling = \"lagged\"\n"))
+              .coupling == gas::CouplingOrder::lagged);
     const auto s = scene_with_gas("[gas]\ncells = [41, 105]\ninlet = \"nozzles\"\n"
                                   "nozzle_count = 6\nsuperficial_velocity = 1.2\n");
     const auto plan = gas::read_gas_scene(s).inflow_plan<2>(s, {1.2});
@@ -50,6 +53,9 @@ TEST_CASE("[gas]: bad tables are refused with the key named") {
     CHECK_THROWS_WITH(
         gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\ndrag = \"stokes\"\n")),
         Catch::Contains("gas.drag = \"stokes\""));
+    CHECK_THROWS_WITH(
+        gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\ncoupling = \"early\"\n")),
+        Catch::Contains("gas.coupling = \"early\""));
     CHECK_THROWS_WITH(gas::read_gas_scene(scene_with_gas(
                           "[gas]\ncells = [41, 105]\nsuperficial_velocity = -1.0\n")),
                       Catch::Contains("gas.superficial_velocity"));

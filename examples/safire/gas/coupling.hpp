@@ -75,13 +75,23 @@ public:
     // then one gas step of dt (s) ending at time t (s); then the force on every particle.
     StepReport step(std::span<const Vec> x, std::span<const Vec> v, std::span<const double> r,
                     double t, double dt, std::span<Vec> force) {
-        update_cells(x, v, r);
-        update_drag(v, r);
-        inflow_.fill(t, solver_.inflow());
-        const StepReport report = solver_.step(dt);
+        prepare(x, v, r, t);
+        const StepReport report = solve(dt);
         particle_forces(v, r, force);
         return report;
     }
+
+    // The same three parts apart, for a caller that solves the gas beside other work:
+    // prepare() sets the solver's inputs from the particles and the inflow at time t; solve()
+    // touches only the solver, so the particles may move meanwhile; particle_forces() reads
+    // the cells' shares and drag of the last prepare() and the gas of the last solve().
+    void prepare(std::span<const Vec> x, std::span<const Vec> v, std::span<const double> r,
+                 double t) {
+        update_cells(x, v, r);
+        update_drag(v, r);
+        inflow_.fill(t, solver_.inflow());
+    }
+    StepReport solve(double dt) { return solver_.step(dt); }
 
     // Steps 1-2 alone (the drag uses the gas velocity of the last step).
     void update_cells(std::span<const Vec> x, std::span<const Vec> v, std::span<const double> r) {

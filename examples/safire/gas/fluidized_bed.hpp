@@ -1,8 +1,17 @@
 #pragma once
 // A CFD-DEM fluidized bed: the particle engine and the gas coupled two ways (Mikami 1998,
-// Fig. 3.2: voidage, drag, gas, particle motion). One gas step of step_ratio * dt follows the
-// particles' state; the fluid forces it returns act on the particles, unchanged, during the
-// next step_ratio particle steps. Records the bed pressure drop at every gas step.
+// Fig. 3.2: voidage, drag, gas, particle motion). Every step_ratio particle steps the gas takes
+// one step of step_ratio * dt from the particles' state, and the fluid forces act on the
+// particles, unchanged, during the next step_ratio particle steps. Records the bed pressure
+// drop at every gas step. Two orders (GasScene::coupling):
+//   - sequential (the thesis'): the gas steps first, the particles then take the forces of the
+//     gas it leaves;
+//   - lagged: the particles take the forces of the gas as the step before left it (its drag
+//     evaluated with their own velocities now), so the new gas step needs nothing from them and
+//     runs on a second thread while they move; they get both threads once it is done. The gas
+//     answers the particles one gas step later: an explicit coupling error of the same order,
+//     step_ratio * dt, as holding the forces over the step already is (docs/validation.md,
+//     safire-gas, compares the orders). The results do not depend on the thread count.
 
 #include "../scene.hpp"
 #include "coupling.hpp"
@@ -11,7 +20,11 @@
 #include <cohesive/fluidization/drag_di_felice.hpp>
 #include <cohesive/fluidization/drag_ergun_wen_yu.hpp>
 
+#include <omp.h>
+
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <utility>
 #include <vector>
 
@@ -52,25 +65,22 @@ public:
     // `inlet`: the superficial velocity through the scene's inlet against time.
     FluidizedBed(E& engine, const Scene& scene, const GasScene& g, const VelocitySchedule& inlet,
                  Drag drag)
-        : engine_(engine), step_ratio_(g.step_ratio),
+        : engine_(engine), step_ratio_(g.step_ratio), order_(g.coupling),
           coupling_(SimpleSolver<Dim>(g.grid<Dim>(scene), g.gas, g.solver),
                     Inflow<Dim>(g.grid<Dim>(scene), g.inflow_plan<Dim>(scene, inlet)),
                     std::move(drag), CouplingSettings{g.min_voidage, scene.gravity}) {
         coupling_.check_particles(engine_.radii());
     }
 
-    // One gas step, then step_ratio particle steps.
+    // One gas step and step_ratio particle steps.
     StepReport step() {
         const double dt_gas = step_ratio_ * engine_.time_step();
-        const auto t0 = clock::now();
-        const StepReport r =
-            coupling_.step(engine_.positions(), engine_.velocities(), engine_.radii(),
-                           engine_.time() + dt_gas, dt_gas, engine_.external_forces());
-        const auto t1 = clock::now();
-        for (int s = 0; s < step_ratio_; ++s)
-            engine_.step();
-        gas_seconds_ += std::chrono::duration<double>(t1 - t0).count();
-        particle_seconds_ += std::chrono::duration<double>(clock::now() - t1).count();
+        const double t_end = engine_.time() + dt_gas;
+        // A lagged bed's first step has no gas before it to take forces from.
+        const StepReport r = order_ == CouplingOrder::lagged && solved_once_
+                                 ? lagged_step(t_end, dt_gas)
+                                 : sequential_step(t_end, dt_gas);
+        solved_once_ = true;
         if (!r.converged)
             ++unconverged_;
         iterations_ += r.iterations;
@@ -88,8 +98,8 @@ public:
     const std::vector<PressureSample>& samples() const { return samples_; }
     const GasCoupling<Dim, Drag>& coupling() const { return coupling_; }
     E& engine() { return engine_; }
+    // Wall time of the gas steps (s); a lagged bed's run beside the particles.
     double gas_seconds() const { return gas_seconds_; }
-    double particle_seconds() const { return particle_seconds_; }
     long unconverged_steps() const { return unconverged_; }
     double mean_iterations() const {
         return samples_.empty() ? 0.0 : static_cast<double>(iterations_) / samples_.size();
@@ -101,13 +111,75 @@ public:
     }
 
 private:
-    double scene_gravity() const { return -engine_.config().gravity[Dim - 1]; }
+    StepReport sequential_step(double t_end, double dt_gas) {
+        const auto t0 = clock::now();
+        const StepReport r =
+            coupling_.step(engine_.positions(), engine_.velocities(), engine_.radii(), t_end,
+                           dt_gas, engine_.external_forces());
+        const auto t1 = clock::now();
+        for (int s = 0; s < step_ratio_; ++s)
+            engine_.step();
+        gas_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+        return r;
+    }
+
+    // The last thread of a team of two solves the gas while the first steps the particles on
+    // its own (the parallel regions either opens inside get one thread); the remaining steps
+    // get both. On one thread the gas simply goes first. Either way the particles never read
+    // the gas being solved, so the result is the same. An error thrown on either thread (bad
+    // gas settings, a particle out of the box) is thrown on once both are done.
+    StepReport lagged_step(double t_end, double dt_gas) {
+        coupling_.prepare(engine_.positions(), engine_.velocities(), engine_.radii(), t_end);
+        coupling_.particle_forces(engine_.velocities(), engine_.radii(), engine_.external_forces());
+        StepReport r;
+        double gas_seconds = 0.0;
+        std::atomic<bool> gas_done{false};
+        std::exception_ptr gas_error, particle_error;
+        int done = 0;
+#pragma omp parallel num_threads(2)
+        {
+            omp_set_num_threads(1);
+            if (omp_get_thread_num() == omp_get_num_threads() - 1) {
+                const auto g0 = clock::now();
+                try {
+                    r = coupling_.solve(dt_gas);
+                } catch (...) {
+                    gas_error = std::current_exception();
+                }
+                gas_seconds = std::chrono::duration<double>(clock::now() - g0).count();
+                gas_done.store(true, std::memory_order_release);
+            }
+            if (omp_get_num_threads() > 1 && omp_get_thread_num() == 0) {
+                try {
+                    while (done < step_ratio_ && !gas_done.load(std::memory_order_acquire)) {
+                        engine_.step();
+                        ++done;
+                    }
+                } catch (...) {
+                    particle_error = std::current_exception();
+                }
+            }
+        }
+        for (const auto& error : {gas_error, particle_error})
+            if (error)
+                std::rethrow_exception(error);
+        for (; done < step_ratio_; ++done)
+            engine_.step();
+        gas_seconds_ += gas_seconds;
+        return r;
+    }
+
+    double scene_gravity() const {
+        return -engine_.config().gravity[Dim - 1];
+    }
 
     E& engine_;
     int step_ratio_;
+    CouplingOrder order_;
+    bool solved_once_ = false;
     GasCoupling<Dim, Drag> coupling_;
     std::vector<PressureSample> samples_;
-    double gas_seconds_ = 0.0, particle_seconds_ = 0.0, max_residual_ = 0.0;
+    double gas_seconds_ = 0.0, max_residual_ = 0.0;
     long unconverged_ = 0, iterations_ = 0;
 };
 

@@ -21,12 +21,15 @@ GasScene read_gas_scene(const Scene& scene) {
     const std::string file = scene.file.string();
     if (!scene.gas)
         throw scene_error(file + ": missing table [gas] (the gas phase: cells, inlet, ...)");
+    // clang-format would put one key per line (it does for lists of 20 items or more).
+    // clang-format off
     const TableReader k(&*scene.gas, "gas", file,
                         {"cells", "depth", "density", "viscosity", "drag", "inlet",
                          "superficial_velocity", "nozzle_count", "nozzle_width",
-                         "background_velocity", "step_ratio", "start_up_time", "min_voidage",
-                         "max_iterations", "tolerance", "pressure_relaxation",
+                         "background_velocity", "step_ratio", "coupling", "start_up_time",
+                         "min_voidage", "max_iterations", "tolerance", "pressure_relaxation",
                          "velocity_relaxation", "pulse", "umf"});
+    // clang-format on
     GasScene g;
     const int dim = scene.dimension;
 
@@ -77,6 +80,9 @@ GasScene read_gas_scene(const Scene& scene) {
             k.forbid(key, "only with inlet = \"nozzles\"");
     }
     g.step_ratio = static_cast<int>(k.integer("step_ratio", 10, 1, 100000));
+    g.coupling = k.choice("coupling", "sequential", {"sequential", "lagged"}) == "lagged"
+                     ? CouplingOrder::lagged
+                     : CouplingOrder::sequential;
     g.start_up_time = k.number("start_up_time", 0.0, 0.0, inf, false, "s");
     g.min_voidage = k.number("min_voidage", 0.25, 0.0, 1.0, true, "(-)");
     g.solver.max_iterations =

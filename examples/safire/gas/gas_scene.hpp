@@ -14,6 +14,8 @@
 //   nozzle_width = 3.7e-3        # m
 //   background_velocity = 0.0    # m/s through the porous plate besides the nozzles
 //   step_ratio = 10              # particle steps per gas step
+//   coupling = "sequential"      # or "lagged": the gas steps beside the particles, which take
+//                                # the forces of the gas step before (fluidized_bed.hpp)
 //   start_up_time = 0.0          # s: u0 rises linearly from zero over it (run and umf)
 //   [gas.pulse]                  # optional: a jet through the centre for single bubbles
 //   velocity = 10.0, period = 0.5, duration = 0.1, width = 3.7e-3
@@ -31,6 +33,7 @@
 namespace safire::gas {
 
 enum class DragKind { ergun_wen_yu, di_felice };
+enum class CouplingOrder { sequential, lagged };
 
 struct GasScene {
     std::array<int, 3> cells{1, 1, 1}; // per axis, first `dimension` used
@@ -45,6 +48,7 @@ struct GasScene {
     double pulse_velocity = 0.0, pulse_period = 0.0, pulse_duration = 0.0, pulse_width = 0.0;
     bool pulse = false;
     int step_ratio = 10;
+    CouplingOrder coupling = CouplingOrder::sequential;
     double start_up_time = 0.0;
     double min_voidage = 0.25;
     SimpleSettings solver{};

@@ -104,7 +104,10 @@ std::string run_bed(const std::vector<std::string>& args) {
             r.add("unconverged_gas_steps", static_cast<double>(bed.unconverged_steps()));
             r.add("wall_time", wall, "s");
             r.add("wall_seconds_per_simulated_second", wall / engine.time());
+            // Lagged: the gas's own thread's time, beside the particles' (fluidized_bed.hpp).
             r.add("gas_share_of_wall_time", bed.gas_seconds() / wall);
+            r.add_text("coupling",
+                       g.coupling == gas::CouplingOrder::lagged ? "lagged" : "sequential");
             r.add("threads", threads);
             r.add("peak_memory_bytes", static_cast<double>(peak_memory_bytes()));
             r.add_text("pressure_drop_csv", (out / "pressure_drop.csv").string());
