@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
 
 using namespace safire;
@@ -93,4 +94,16 @@ TEST_CASE("[gas]: start_up_time raises u0 linearly from zero, for run and umf al
     CHECK_THROWS_WITH(
         gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\nstart_up_time = -1.0\n")),
         Catch::Contains("gas.start_up_time"));
+}
+
+TEST_CASE("[gas]: the shipped thesis 2D scenes step the gas every 20 steps, lagged") {
+    // docs/validation.md, safire-gas, "Step ratio" and "Coupling order".
+    const auto root = std::filesystem::path(COHESIVE_SOURCE_DIR) / "examples/safire";
+    for (const auto& file : {root / "scenes/thesis_2d_dry.toml", root / "scenes/thesis_2d_wet.toml",
+                             root / "gas/scenes/thesis_2d_porous.toml"}) {
+        INFO(file);
+        const auto g = gas::read_gas_scene(load_scene(file));
+        CHECK(g.step_ratio == 20);
+        CHECK(g.coupling == gas::CouplingOrder::lagged);
+    }
 }
