@@ -126,8 +126,8 @@ private:
     // The last thread of a team of two solves the gas while the first steps the particles on
     // its own (the parallel regions either opens inside get one thread); the remaining steps
     // get both. On one thread the gas simply goes first. Either way the particles never read
-    // the gas being solved, so the result is the same. An error thrown on either thread (bad
-    // gas settings, a particle out of the box) is thrown on once both are done.
+    // the gas being solved, so the result is the same. An error thrown on either thread (a gas
+    // input out of range, a particle's state gone non-finite) is thrown on once both are done.
     StepReport lagged_step(double t_end, double dt_gas) {
         coupling_.prepare(engine_.positions(), engine_.velocities(), engine_.radii(), t_end);
         coupling_.particle_forces(engine_.velocities(), engine_.radii(), engine_.external_forces());
