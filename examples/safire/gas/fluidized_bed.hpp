@@ -77,10 +77,9 @@ public:
         const double dt_gas = step_ratio_ * engine_.time_step();
         const double t_end = engine_.time() + dt_gas;
         // A lagged bed's first step has no gas before it to take forces from.
-        const StepReport r = order_ == CouplingOrder::lagged && solved_once_
+        const StepReport r = order_ == CouplingOrder::lagged && !samples_.empty()
                                  ? lagged_step(t_end, dt_gas)
                                  : sequential_step(t_end, dt_gas);
-        solved_once_ = true;
         if (!r.converged)
             ++unconverged_;
         iterations_ += r.iterations;
@@ -176,7 +175,6 @@ private:
     E& engine_;
     int step_ratio_;
     CouplingOrder order_;
-    bool solved_once_ = false;
     GasCoupling<Dim, Drag> coupling_;
     std::vector<PressureSample> samples_;
     double gas_seconds_ = 0.0, max_residual_ = 0.0;
