@@ -30,6 +30,8 @@ foreach(_dir IN LISTS _cohesive_test_dirs)
     file(GLOB _sources CONFIGURE_DEPENDS ${_dir}/*.cpp)
     add_executable(${_name} ${_sources})
     target_link_libraries(${_name} PRIVATE cohesive_catch_main)
+    # For tests that read the shipped scenes and data files.
+    target_compile_definitions(${_name} PRIVATE COHESIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # A folder may add its own dependencies (e.g. toml++ for the driver) in deps.cmake.
     if(EXISTS ${_dir}/deps.cmake)
         include(${_dir}/deps.cmake)

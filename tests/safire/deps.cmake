@@ -2,4 +2,3 @@
 # compiled once in the safire_engines object library, cmake/SafireEngines.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/SafireEngines.cmake)
 target_link_libraries(${_name} PRIVATE safire_engines)
-target_compile_definitions(${_name} PRIVATE COHESIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,4 +4,3 @@
 include(${PROJECT_SOURCE_DIR}/cmake/SafireEngines.cmake)
 target_sources(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/examples/safire/gas/gas_scene.cpp)
 target_link_libraries(${_name} PRIVATE safire_engines)
-target_compile_definitions(${_name} PRIVATE COHESIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
