@@ -73,6 +73,18 @@ BedSummary summarize(const E& e) {
     return s;
 }
 
+// The summary's lines on cohesion: the bridges at the end and, wet, the liquid at the start and
+// at the end of a run (equal: the engine counts liquid in integer units).
+template <class E, class Report>
+void report_cohesion(Report& r, const E& e, const BedSummary& at_start) {
+    if constexpr (E::law_type::has_cohesion)
+        r.add("bridges_at_end", static_cast<double>(e.bridge_count()));
+    if constexpr (E::liquid) {
+        r.add("liquid_volume_at_start", at_start.liquid_volume, "m^3");
+        r.add("liquid_volume_at_end", e.films().to_volume(e.liquid_units()), "m^3");
+    }
+}
+
 template <class E>
 class RunOutputs {
 public:

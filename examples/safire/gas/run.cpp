@@ -47,7 +47,6 @@ std::string run_bed(const std::vector<std::string>& args) {
     std::filesystem::create_directories(out);
     return with_engine(scene, [&](auto& engine) {
         start_from_bed(engine, scene);
-        using Engine = std::decay_t<decltype(engine)>;
         const BedSummary at_start = summarize(engine);
         return gas::with_drag(g, [&](auto drag) {
             gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
@@ -86,12 +85,7 @@ std::string run_bed(const std::vector<std::string>& args) {
             Report r;
             r.add("particles", static_cast<double>(engine.size()));
             r.add_text("contact_law", law_name_of(engine));
-            if constexpr (Engine::law_type::has_cohesion)
-                r.add("bridges_at_end", static_cast<double>(summarize(engine).bridges));
-            if constexpr (Engine::liquid) { // conserved exactly (integer units)
-                r.add("liquid_volume_at_start", at_start.liquid_volume, "m^3");
-                r.add("liquid_volume_at_end", summarize(engine).liquid_volume, "m^3");
-            }
+            report_cohesion(r, engine, at_start);
             r.add("simulated_time", engine.time(), "s");
             r.add("superficial_velocity", g.superficial_velocity, "m/s");
             r.add("statistics_from", statistics_from, "s");

@@ -5,6 +5,7 @@
 // the fluidized plateau (`plateau_pressure_drop`, Pa) beside Wen-Yu's u_mf.
 
 #include "umf.hpp"
+#include "../driver.hpp"
 #include "../engine_variant.hpp"
 #include "../progress.hpp"
 #include "../resources.hpp"
@@ -34,6 +35,7 @@ std::string run_umf(const std::vector<std::string>& args) {
     const double t_end = g.umf_hold + g.umf_ramp;
     return with_engine(scene, [&](auto& engine) {
         start_from_bed(engine, scene);
+        const BedSummary at_start = summarize(engine);
         return gas::with_drag(g, [&](auto drag) {
             gas::FluidizedBed bed(engine, scene, g, schedule, drag);
             const auto wall0 = std::chrono::steady_clock::now();
@@ -72,6 +74,7 @@ std::string run_umf(const std::vector<std::string>& args) {
             r.add("wen_yu_umf", wen_yu, "m/s");
             r.add("umf_over_wen_yu", umf.umf / wen_yu);
             r.add("packed_bins_fitted", umf.packed_bins);
+            report_cohesion(r, engine, at_start);
             r.add("simulated_time", engine.time(), "s");
             r.add("wall_time", wall, "s");
             r.add("threads", threads);
