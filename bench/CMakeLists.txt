@@ -7,6 +7,3 @@ foreach(_src IN LISTS _cohesive_bench_sources)
     target_link_libraries(bench_${_stem} PRIVATE cohesive::cohesive cohesive_warnings
                           benchmark::benchmark)
 endforeach()
-# The gas coupling's per-particle loops are OpenMP loops (examples/safire/gas/coupling.hpp).
-find_package(OpenMP REQUIRED)
-target_link_libraries(bench_safire_gas_coupling PRIVATE OpenMP::OpenMP_CXX)

@@ -4,15 +4,14 @@
 // particle. Two beds: the thesis' 2D bed (Table 3.1: 14 000 particles of 1 mm, 41 x 105 cells
 // of 3.76 x 3.64 mm, one diameter deep) and 3D bed A (Table 3.3: 150 000 particles of 1 mm in a
 // 0.05 x 0.05 x 0.12 m column, 12 x 12 x 30 cells). The particles sit on a jittered lattice of
-// pitch 1.1 d_p from the plate up, each with a random velocity of ~0.1 m/s. The argument is
-// the number of OpenMP threads. The gas step itself is bench_safire_gas_pressure.
+// pitch 1.1 d_p from the plate up, each with a random velocity of ~0.1 m/s. The gas step itself
+// is bench_safire_gas_pressure.
 
 #include "../examples/safire/gas/coupling.hpp"
 
 #include <cohesive/fluidization/drag_ergun_wen_yu.hpp>
 
 #include <benchmark/benchmark.h>
-#include <omp.h>
 
 #include <random>
 #include <vector>
@@ -53,7 +52,6 @@ void coupling_step(benchmark::State& state, const typename StaggeredGrid<Dim>::I
         x.push_back(at);
         v.push_back(u);
     }
-    omp_set_num_threads(static_cast<int>(state.range(0)));
     for (auto _ : state) {
         coupling.update_cells(x, v, r);
         coupling.update_drag(v, r);
@@ -70,8 +68,8 @@ void bed_a_coupling(benchmark::State& state) {
     coupling_step<3>(state, {12, 12, 30}, {0.05, 0.05, 0.12}, 150000);
 }
 
-BENCHMARK(thesis_2d_coupling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(bed_a_coupling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(thesis_2d_coupling)->Unit(benchmark::kMillisecond);
+BENCHMARK(bed_a_coupling)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

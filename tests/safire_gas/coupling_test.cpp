@@ -7,9 +7,7 @@
 #include <cohesive/fluidization/ergun.hpp>
 
 #include <catch2/catch.hpp>
-#include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -100,42 +98,6 @@ TEST_CASE("voidage: the solid volume of the bed is conserved, cell by cell it is
     const double eps = 1.0 - 9.0 * cohesive::sphere_volume(0.5 * dp) / (cell * cell * dp);
     CHECK(coupling.voidage()[0] == Approx(eps).epsilon(1e-12));
     CHECK(coupling.voidage()[6 * 11] == 1.0);
-}
-
-TEST_CASE("coupling: the same cells and forces to the bit on one thread and on two") {
-    // 3600 particles, above the size from which the per-particle loops run in parallel, with
-    // random velocities, over two gas steps (the second one's drag uses the first's gas).
-    Bed bed = lattice_bed(20, 20, 0.3e-3);
-    std::mt19937 gen(11);
-    std::uniform_real_distribution<double> speed(-0.2, 0.2);
-    for (auto& v : bed.v)
-        v = Vec<2>{speed(gen), speed(gen)};
-    struct Result {
-        std::vector<double> voidage, temperature, beta;
-        std::vector<Vec<2>> force;
-    };
-    const auto run = [&](int threads) {
-        const int before = omp_get_max_threads();
-        omp_set_num_threads(threads);
-        auto coupling = make_coupling(20, 30, 1.2);
-        Result out;
-        out.force.resize(bed.x.size());
-        for (int s = 0; s < 2; ++s)
-            coupling.step(bed.x, bed.v, bed.r, 0.0, 5e-4, out.force);
-        omp_set_num_threads(before);
-        out.voidage = coupling.voidage();
-        out.temperature = coupling.granular_temperature();
-        out.beta = coupling.solver().drag_coefficient();
-        return out;
-    };
-    const Result one = run(1), two = run(2);
-    CHECK(one.voidage == two.voidage);
-    CHECK(one.temperature == two.temperature);
-    CHECK(one.beta == two.beta);
-    CHECK(one.force == two.force);
-    // Not trivially equal: the bed has gas and motion in it.
-    CHECK(*std::max_element(one.temperature.begin(), one.temperature.end()) > 0.0);
-    CHECK(std::abs(one.force[0].x()) > 0.0);
 }
 
 namespace {

@@ -26,7 +26,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -95,24 +94,16 @@ public:
     StepReport solve(double dt) { return solver_.step(dt); }
 
     // Steps 1-2 alone (the drag uses the gas velocity of the last step).
-    //
-    // Each particle's shares, drag coefficients and force are computed in parallel; the sums
-    // into the cells are taken on one thread in particle order, so that every cell's sum (and
-    // so the whole run) is the same on any number of threads.
     void update_cells(std::span<const Vec> x, std::span<const Vec> v, std::span<const double> r) {
         const auto& g = grid();
         const double cell_volume = g.cell_volume();
-        const auto n = static_cast<std::int64_t>(x.size());
         shares_.resize(x.size());
-        spread_.resize(x.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_from)
-        for (std::int64_t p = 0; p < n; ++p)
-            shares_[p] = cell_shares(g, x[p], r[p]);
         std::fill(solid_volume_.begin(), solid_volume_.end(), 0.0);
         std::fill(temperature_.begin(), temperature_.end(), 0.0);
         for (int a = 0; a < Dim; ++a)
             std::fill(mean_velocity_[a].begin(), mean_velocity_[a].end(), 0.0);
         for (std::size_t p = 0; p < x.size(); ++p) {
+            shares_[p] = cell_shares(g, x[p], r[p]);
             const double vp = cohesive::sphere_volume(r[p]);
             for (int k = 0; k < shares_[p].count; ++k) {
                 const std::size_t c = shares_[p].cell[k];
@@ -130,8 +121,7 @@ public:
                     mean_velocity_[a][c] /= solid_volume_[c];
         }
         // Granular temperature (Mikami 1998, Eq. 3.22): <(v - <v>)^2> / Dim, volume-weighted.
-#pragma omp parallel for schedule(static) if (n >= parallel_from)
-        for (std::int64_t p = 0; p < n; ++p) {
+        for (std::size_t p = 0; p < x.size(); ++p) {
             const double vp = cohesive::sphere_volume(r[p]);
             for (int k = 0; k < shares_[p].count; ++k) {
                 const std::size_t c = shares_[p].cell[k];
@@ -140,12 +130,9 @@ public:
                     const double d = v[p][a] - mean_velocity_[a][c];
                     d2 += d * d;
                 }
-                spread_[p][k] = shares_[p].weight[k] * vp * d2;
+                temperature_[c] += shares_[p].weight[k] * vp * d2;
             }
         }
-        for (std::size_t p = 0; p < x.size(); ++p)
-            for (int k = 0; k < shares_[p].count; ++k)
-                temperature_[shares_[p].cell[k]] += spread_[p][k];
         for (std::size_t c = 0; c < temperature_.size(); ++c)
             temperature_[c] =
                 solid_volume_[c] > 0.0 ? temperature_[c] / (Dim * solid_volume_[c]) : 0.0;
@@ -168,19 +155,13 @@ public:
         for (int a = 0; a < Dim; ++a)
             std::fill(solver_.particle_velocity(a).begin(), solver_.particle_velocity(a).end(),
                       0.0);
-        const auto particles = static_cast<std::int64_t>(shares_.size());
         coefficient_.resize(shares_.size());
-#pragma omp parallel for schedule(static) if (particles >= parallel_from)
-        for (std::int64_t p = 0; p < particles; ++p)
-            for (int k = 0; k < shares_[p].count; ++k) {
-                const std::size_t c = shares_[p].cell[k];
-                coefficient_[p][k] =
-                    shares_[p].weight[k] * drag_.coefficient(eps[c], slip_[c], 2.0 * r[p]);
-            }
         for (std::size_t p = 0; p < shares_.size(); ++p)
             for (int k = 0; k < shares_[p].count; ++k) {
                 const std::size_t c = shares_[p].cell[k];
-                const double kc = coefficient_[p][k];
+                const double kc =
+                    shares_[p].weight[k] * drag_.coefficient(eps[c], slip_[c], 2.0 * r[p]);
+                coefficient_[p][k] = kc;
                 beta[c] += kc;
                 for (int a = 0; a < Dim; ++a)
                     solver_.particle_velocity(a)[c] += kc * v[p][a];
@@ -206,9 +187,7 @@ public:
                 gradient_[c][a] = solver_.pressure_gradient(a, c);
                 gas_velocity_[c][a] = solver_.cell_velocity(a, c);
             }
-        const auto particles = static_cast<std::int64_t>(shares_.size());
-#pragma omp parallel for schedule(static) if (particles >= parallel_from)
-        for (std::int64_t p = 0; p < particles; ++p) {
+        for (std::size_t p = 0; p < shares_.size(); ++p) {
             const double vp = cohesive::sphere_volume(r[p]);
             Vec f = Vec::Zero();
             for (int k = 0; k < shares_[p].count; ++k) {
@@ -222,29 +201,18 @@ public:
     }
 
     // Fields for output, per cell.
-    const std::vector<double>& voidage() const {
-        return solver_.voidage();
-    }
-    const std::vector<double>& granular_temperature() const {
-        return temperature_;
-    }
-    const std::vector<double>& solid_volume() const {
-        return solid_volume_;
-    }
-    double mean_particle_velocity(int axis, std::size_t c) const {
-        return mean_velocity_[axis][c];
-    }
+    const std::vector<double>& voidage() const { return solver_.voidage(); }
+    const std::vector<double>& granular_temperature() const { return temperature_; }
+    const std::vector<double>& solid_volume() const { return solid_volume_; }
+    double mean_particle_velocity(int axis, std::size_t c) const { return mean_velocity_[axis][c]; }
 
 private:
-    static constexpr std::int64_t parallel_from = 2048; // particles: below, one thread is faster
-
     SimpleSolver<Dim> solver_;
     Inflow<Dim> inflow_;
     Drag drag_;
     CouplingSettings settings_;
     std::vector<CellShares<Dim>> shares_;
-    // Per particle and share: its drag coefficient K w (kg/s), its w V_p (v - <v>)^2 (m^5/s^2).
-    std::vector<std::array<double, CellShares<Dim>::max_cells>> coefficient_, spread_;
+    std::vector<std::array<double, CellShares<Dim>::max_cells>> coefficient_;
     std::vector<double> solid_volume_, temperature_, slip_;
     std::array<std::vector<double>, Dim> mean_velocity_;
     mutable std::vector<Vec> gradient_, gas_velocity_;
