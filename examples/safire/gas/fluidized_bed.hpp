@@ -22,6 +22,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -135,7 +136,9 @@ private:
         std::atomic<bool> gas_done{false};
         std::exception_ptr gas_error, particle_error;
         int done = 0;
-#pragma omp parallel num_threads(2)
+        // Two threads at most, and one if the caller asked for one (a num_threads clause
+        // would override omp_set_num_threads).
+#pragma omp parallel num_threads(std::min(2, omp_get_max_threads()))
         {
             omp_set_num_threads(1);
             if (omp_get_thread_num() == omp_get_num_threads() - 1) {
