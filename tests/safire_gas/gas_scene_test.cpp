@@ -100,10 +100,29 @@ TEST_CASE("[gas]: the shipped thesis 2D scenes step the gas every 20 steps, lagg
     // docs/validation.md, safire-gas, "Step ratio" and "Coupling order".
     const auto root = std::filesystem::path(COHESIVE_SOURCE_DIR) / "examples/safire";
     for (const auto& file : {root / "scenes/thesis_2d_dry.toml", root / "scenes/thesis_2d_wet.toml",
-                             root / "gas/scenes/thesis_2d_porous.toml"}) {
+                             root / "gas/scenes/thesis_2d_porous.toml",
+                             root / "gas/scenes/thesis_2d_porous_wet.toml"}) {
         INFO(file);
         const auto g = gas::read_gas_scene(load_scene(file));
         CHECK(g.step_ratio == 20);
         CHECK(g.coupling == gas::CouplingOrder::lagged);
     }
+    // The wet porous bed is the wet nozzle bed's particles and bridges on the dry porous bed's
+    // plate and ramp (docs/validation.md, safire-gas, "u_mf of the wet 2D bed").
+    const Scene wet = load_scene(root / "scenes/thesis_2d_wet.toml");
+    const Scene porous = load_scene(root / "gas/scenes/thesis_2d_porous.toml");
+    const Scene porous_wet = load_scene(root / "gas/scenes/thesis_2d_porous_wet.toml");
+    CHECK(porous_wet.bridge == BridgeKind::liquid);
+    CHECK(porous_wet.liquid.model == wet.liquid.model);
+    CHECK(porous_wet.liquid.volume_hat == wet.liquid.volume_hat);
+    CHECK(porous_wet.liquid.contact_angle == wet.liquid.contact_angle);
+    CHECK(porous_wet.liquid.surface_tension == wet.liquid.surface_tension);
+    CHECK(porous_wet.liquid.half_bridges == wet.liquid.half_bridges);
+    CHECK(porous_wet.liquid.wet_walls == wet.liquid.wet_walls);
+    CHECK(porous_wet.count == porous.count);
+    const auto g = gas::read_gas_scene(porous), g_wet = gas::read_gas_scene(porous_wet);
+    CHECK(g_wet.umf_hold == g.umf_hold);
+    CHECK(g_wet.umf_ramp == g.umf_ramp);
+    CHECK(!g_wet.nozzles);
+    CHECK(!g.nozzles);
 }
