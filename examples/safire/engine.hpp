@@ -111,7 +111,7 @@ public:
     // Adds a sphere at rest or moving; throws run_error if it lies outside the box.
     void add_particle(const Vec& position, const Vec& velocity, double radius, double density) {
         const std::size_t p = x_.size();
-        check_inside(p, position, radius, false);
+        check_inside(p, position, radius, Inside::whole);
         x_.push_back(position);
         v_.push_back(velocity);
         w_.push_back(cohesive::zero_spin<Dim>());
@@ -304,7 +304,7 @@ public:
         if constexpr (solid)
             a(temperature_, sintering_from_);
         for (std::size_t p = 0; p < size(); ++p)
-            check_inside(p, x_[p], r_[p]);
+            check_inside(p, x_[p], r_[p], Inside::pressing);
         if (x_reference_.size() != size()) { // saved before its first step: it has no lists
             lists_valid_ = false;
             return;
@@ -375,10 +375,15 @@ private:
         return (f_[p] + external_[p]) / m_[p] + config_.gravity;
     }
 
-    // Inside the box; a particle already running may press into a wall by up to the law's
-    // overlap guard (set-up allows none).
-    void check_inside(std::size_t p, const Vec& x, double radius, bool running = true) const {
-        const double allowed = running ? radius * (1.0 - 2.0 * wall_law_.overlap_guard()) : radius;
+    // How far a particle may reach out of the box: one being set up, not at all; one already
+    // running (a loaded bed), into a wall by up to the law's overlap guard; one that moved
+    // during a run (a fast impact may press deeper), until its centre leaves the box.
+    enum class Inside { whole, pressing, centre };
+    void check_inside(std::size_t p, const Vec& x, double radius, Inside how) const {
+        const double allowed = how == Inside::whole ? radius
+                               : how == Inside::pressing
+                                   ? radius * (1.0 - 2.0 * wall_law_.overlap_guard())
+                                   : 0.0;
         bool inside = std::isfinite(x.squaredNorm()) && std::isfinite(radius) && radius > 0.0;
         for (int d = 0; d < Dim && inside; ++d)
             inside = x[d] - allowed >= config_.lo[d] && x[d] + allowed <= config_.hi[d];
@@ -392,6 +397,9 @@ private:
         m << ") m with radius " << radius << " m lies outside the box ";
         for (int d = 0; d < Dim; ++d)
             m << (d ? " x " : "") << "[" << config_.lo[d] << ", " << config_.hi[d] << "]";
+        if (how == Inside::centre)
+            m << " at step " << steps_ << " (t = " << time_ << " s): the step " << config_.step
+              << " s may be too long for its speed, or a force input too large";
         throw run_error(m.str());
     }
 
@@ -578,7 +586,7 @@ void Engine<Dim, Law>::step() {
 template <int Dim, class Law>
 void Engine<Dim, Law>::start() {
     for (std::size_t p = 0; p < size(); ++p)
-        check_inside(p, x_[p], r_[p]);
+        check_inside(p, x_[p], r_[p], Inside::pressing);
     const double r_max = largest_radius();
     reach_ = particle_law_.reach(r_max, r_max);
     wall_reach_ = wall_reach();
@@ -645,9 +653,13 @@ std::vector<std::uint64_t> Engine<Dim, Law>::walls_within_cutoff(std::span<const
 
 template <int Dim, class Law>
 void Engine<Dim, Law>::rebuild() {
-    for (std::size_t p = 0; p < size(); ++p)
+    // A particle that moved far enough to ask for new lists may have left the box (a wall
+    // holds a particle only while it overlaps it): checked here, once per rebuild.
+    for (std::size_t p = 0; p < size(); ++p) {
         if (!std::isfinite(x_[p].squaredNorm()))
             fail_non_finite(static_cast<std::int64_t>(p));
+        check_inside(p, x_[p], r_[p], Inside::centre);
+    }
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
     merge(pairs_within_cutoff(x_), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {

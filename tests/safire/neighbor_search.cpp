@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -40,16 +41,27 @@ void check_against_brute_force(const Law& law, std::uint64_t seed) {
     config.step = 2e-5;
     config.skin = 2e-4;
     safire::Engine<Dim, Law> engine(law, law, config);
-    const int n = Dim == 2 ? 300 : 600;
+    const int n = Dim == 2 ? 300 : 1200;
     double r_max = 0.0;
-    for (int p = 0; p < n; ++p) {
+    std::vector<Vec> placed;
+    std::vector<double> radii;
+    while (static_cast<int>(placed.size()) < n) {
         const double r = 3e-4 + 4e-4 * unit(rng); // polydisperse
-        r_max = std::max(r_max, r);
         Vec x, v;
         for (int d = 0; d < Dim; ++d) {
             x[d] = config.lo[d] + r + (config.hi[d] - config.lo[d] - 2 * r) * unit(rng);
             v[d] = 0.5 * (2.0 * unit(rng) - 1.0);
         }
+        // Overlaps of at most 5 % of the radii's sum: touching pairs from the first step, but
+        // none so deep that its spring throws a particle out of the box (an error).
+        bool deep = false;
+        for (std::size_t q = 0; q < placed.size() && !deep; ++q)
+            deep = (x - placed[q]).norm() < 0.95 * (r + radii[q]);
+        if (deep)
+            continue;
+        placed.push_back(x);
+        radii.push_back(r);
+        r_max = std::max(r_max, r);
         engine.add_particle(x, v, r, 2650.0);
     }
     const double reach = law.reach(r_max, r_max);
@@ -74,6 +86,8 @@ void check_against_brute_force(const Law& law, std::uint64_t seed) {
                 }
             }
     }
+    INFO(Dim << "D: " << checked << " pairs within reach checked, " << engine.rebuilds()
+             << " rebuilds");
     CHECK(engine.rebuilds() > 3); // the particles moved enough to need new lists
     CHECK(checked > 1000);
 }

@@ -133,6 +133,19 @@ TEST_CASE("a particle outside the box and a NaN in a run name the particle") {
     CHECK_THROWS_WITH(e.step(), Catch::Contains("particle 1 has a non-finite"));
 }
 
+TEST_CASE("a particle thrown out of the box during a run is an error naming it and the step") {
+    const safire::Scene s = with(good);
+    auto e = std::get<safire::Engine<2, safire::DryLinearLaw>>(safire::make_engine(s));
+    e.add_particle({0.01, 0.01}, {0.0, 0.0}, 5e-4, 2650.0);
+    e.add_particle({0.005, 0.01}, {0.0, 0.0}, 5e-4, 2650.0);
+    e.step();
+    // 1e4 m/s crosses the 2 cm box in about one step: past the wall before it pushes back.
+    e.set_velocity(1, {-1e4, 0.0});
+    CHECK_THROWS_WITH(e.step(), Catch::Contains("particle 1 at (") &&
+                                    Catch::Contains("outside the box") &&
+                                    Catch::Contains("at step 2"));
+}
+
 namespace {
 const std::string wet = good + "[contact.liquid]\nvolume_hat = 1.0e-2\n";
 const std::string hot = good + "[contact.sintering]\ntemperature = 1273.0\n";
