@@ -19,3 +19,9 @@ add_test(NAME safire_dem_restart_continues_bit_for_bit
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_test -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.cmake)
 set_tests_properties(safire_dem_restart_continues_bit_for_bit PROPERTIES LABELS "cli")
+
+add_test(NAME safire_umf_reports_u_mf_and_the_liquid_conserved
+         COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire> -DSCENE=${_scenes}/short_wet.toml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/umf_test -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/umf_test.cmake)
+set_tests_properties(safire_umf_reports_u_mf_and_the_liquid_conserved PROPERTIES LABELS "cli")

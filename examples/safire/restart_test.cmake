@@ -18,13 +18,7 @@ foreach(part half full)
                "[output]\ndirectory = \"${WORK}/out\"\ncheckpoint_every = 0.02\n")
 endforeach()
 
-function(safire)
-    execute_process(COMMAND ${SAFIRE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                    ERROR_VARIABLE err)
-    if(NOT rc EQUAL 0)
-        message(FATAL_ERROR "safire ${ARGN}: exit status ${rc}\n${out}${err}")
-    endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_safire.cmake)
 
 safire(settle ${WORK}/full.toml)
 safire(dem ${WORK}/full.toml)
