@@ -30,15 +30,9 @@ umf() {
     "$safire" umf "$run.toml" --threads 1 --json > "$run.json" 2> "$run.err"
 }
 
-set -- $cases
-while [ $# -gt 0 ]; do
-    umf "$1" &
-    first=$!
-    if [ $# -gt 1 ]; then umf "$2" & second=$!; else second=; fi
-    wait "$first"
-    [ -z "$second" ] || wait "$second"
-    shift $(($# > 1 ? 2 : 1))
-done
+. "$root/bench/safire/two_at_a_time.sh"
+# shellcheck disable=SC2086 # one argument per case
+two_at_a_time umf $cases
 {
     echo "| V^ | theta (deg) | u_mf (m/s) | u_mf / Wen-Yu | plateau dp (Pa) | weight (Pa) | packed bins | liquid start / end (m^3) | wall s |"
     echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
