@@ -37,15 +37,9 @@ run() {
         2> "$out/$name.err"
 }
 
-set -- dry $cases
-while [ $# -gt 0 ]; do
-    run "$1" &
-    first=$!
-    if [ $# -gt 1 ]; then run "$2" & second=$!; else second=; fi
-    wait "$first"
-    [ -z "$second" ] || wait "$second"
-    shift $(($# > 1 ? 2 : 1))
-done
+. "$root/bench/safire/two_at_a_time.sh"
+# shellcheck disable=SC2086 # one argument per case
+two_at_a_time run dry $cases
 python3 - "$out" "$start" "$duration" dry $cases > "$out/results_wet_rms.md" <<'PY'
 import json, math, sys
 out, t0, t1, cases = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), sys.argv[4:]
