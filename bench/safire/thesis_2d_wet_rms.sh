@@ -40,12 +40,12 @@ run() {
 . "$root/bench/safire/two_at_a_time.sh"
 # shellcheck disable=SC2086 # one argument per case
 two_at_a_time run dry $cases
-python3 - "$out" "$start" "$duration" dry $cases > "$out/results_wet_rms.md" <<'PY'
+python3 - "$root/bench/safire/wet" "$out" "$start" "$duration" dry $cases \
+    > "$out/results_wet_rms.md" <<'PY'
 import json, math, sys
-out, t0, t1, cases = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), sys.argv[4:]
-def stats(rows):
-    m = sum(rows) / len(rows)
-    return m, math.sqrt(sum((v - m) ** 2 for v in rows) / len(rows))
+sys.path.insert(0, sys.argv[1])
+from report import fluctuation  # bench/safire/wet/report.py: mean and RMS over [t0, t1)
+out, t0, t1, cases = sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5:]
 windows = [(t0 + k, min(t0 + k + 1, t1)) for k in range(int(math.ceil(t1 - t0)))]
 print("| bed | V^ | theta (deg) | mean dp / weight | RMS dp (Pa) | RMS per 1 s window (Pa) "
       "| bridges at end | liquid start / end (m^3) | wall s / sim s |")
@@ -53,10 +53,9 @@ print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for c in cases:
     name = "dry" if c == "dry" else "wet_" + c.replace(":", "_")
     summary = json.load(open(f"{out}/{name}.json"))
-    rows = [tuple(map(float, line.split(","))) for line in open(f"{out}/{name}/pressure_drop.csv")
-            if line[0].isdigit()]
-    mean, rms = stats([dp for t, _, dp in rows if t0 <= t < t1])
-    per = ", ".join(f"{stats([dp for t, _, dp in rows if a <= t < b])[1]:.0f}" for a, b in windows)
+    csv = f"{out}/{name}/pressure_drop.csv"
+    mean, rms = fluctuation(csv, t0, t1)
+    per = ", ".join(f"{fluctuation(csv, a, b)[1]:.0f}" for a, b in windows)
     volume, angle = ("-", "-") if c == "dry" else c.split(":")
     liquid = (f"{summary['liquid_volume_at_start']:.3g} / {summary['liquid_volume_at_end']:.3g}"
               if "liquid_volume_at_start" in summary else "-")
