@@ -42,6 +42,12 @@ struct BedSummary {
     double bridge_liquid_volume = 0.0; // wet: the particle liquid held by bridges (m^3)
 };
 
+// A wet engine's liquid, films and bridges together (m^3): constant over a run.
+template <class E>
+double liquid_volume(const E& e) requires E::liquid {
+    return e.films().to_volume(e.liquid_units());
+}
+
 template <class E>
 BedSummary summarize(const E& e) {
     constexpr int Dim = E::dimension;
@@ -67,7 +73,7 @@ BedSummary summarize(const E& e) {
     s.distributor_pressure = s.distributor_force / area;
     s.bridges = e.bridge_count();
     if constexpr (E::liquid) {
-        s.liquid_volume = e.films().to_volume(e.liquid_units());
+        s.liquid_volume = liquid_volume(e);
         s.bridge_liquid_volume = e.films().to_volume(e.bridge_units());
     }
     return s;
@@ -81,7 +87,7 @@ void report_cohesion(Report& r, const E& e, const BedSummary& at_start) {
         r.add("bridges_at_end", static_cast<double>(e.bridge_count()));
     if constexpr (E::liquid) {
         r.add("liquid_volume_at_start", at_start.liquid_volume, "m^3");
-        r.add("liquid_volume_at_end", e.films().to_volume(e.liquid_units()), "m^3");
+        r.add("liquid_volume_at_end", liquid_volume(e), "m^3");
     }
 }
 
