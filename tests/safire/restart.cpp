@@ -166,12 +166,17 @@ TEST_CASE("a restarted wet bed reproduces the uninterrupted run bit for bit, fil
         run.step();
     REQUIRE(run.bridge_count() > 100);
     safire::save_state(run, safire::law_name_of(run), file);
+    // On, until the lists have been rebuilt after the checkpoint too (when is chaos: any change
+    // of rounding in the laws moves it).
     const std::int64_t rebuilds = run.rebuilds();
-    for (int s = 0; s < 300; ++s)
+    int after = 0;
+    while (after < 300 || (run.rebuilds() == rebuilds && after < 5000)) {
         run.step();
+        ++after;
+    }
     REQUIRE(run.rebuilds() > rebuilds);
 
-    const auto restarted = restarted_run<WetEngine>(scene, file, 300);
+    const auto restarted = restarted_run<WetEngine>(scene, file, after);
     CHECK(restarted.steps() == run.steps());
     CHECK(same_bits(run, restarted));
     CHECK(restarted.bridge_count() == run.bridge_count());
