@@ -70,12 +70,16 @@ public:
         if (k_before != k && k > 0.0)
             r.dissipated_energy +=
                 h.spring.squaredNorm() / (2.0 * k_before) - spring.squaredNorm() / (2.0 * k);
-        // 2. rotate into the tangent plane, keeping the length.
+        // 2. rotate into the tangent plane, keeping the length. Here and in 4. the scale is
+        //    clamped, not branched to: in a bed whether a contact is new or slides is a coin
+        //    toss per contact, and a mispredicted branch costs more than the square root and
+        //    division it would skip (docs/performance.md, safire-gas, "Day 9"). A spring with
+        //    nothing left in the plane is zero, and the clamp keeps its scale finite (for 0/0
+        //    and x/0 it gives largest_scale), so it stays zero, as without the scale.
         const double length2 = spring.squaredNorm();
         spring -= spring.dot(normal) * normal;
         const double projected2 = spring.squaredNorm();
-        if (projected2 > 0.0)
-            spring *= std::sqrt(length2 / projected2);
+        spring *= std::min(largest_scale, std::sqrt(length2 / projected2));
         if constexpr (Dim == 3) {
             // Twist about the normal with the contact frame (Rodrigues; the spring is normal
             // to n).
@@ -94,11 +98,14 @@ public:
                                     : mu_ * std::max(0.0, reference_normal_force);
         r.force = spring + dashpot;
         const double trial2 = r.force.squaredNorm();
-        if (trial2 > limit * limit) {
-            r.sliding = true;
-            r.force *= limit / std::sqrt(trial2);
-            spring = r.force;
-        }
+        // Sliding, the scale is limit / |trial| <= 1; not sliding, it is >= 1, as
+        // sqrt(fl(x^2)) = x, or NaN (0/0, no force and no limit): the minimum is then 1, the
+        // force unchanged.
+        r.sliding = trial2 > limit * limit;
+        r.force *= std::min(1.0, limit / std::sqrt(trial2));
+        // The spring truncated to the force while sliding: a blend by 1 and 0, exact.
+        const double slide = r.sliding ? 1.0 : 0.0;
+        spring = slide * r.force + (1.0 - slide) * spring;
         h.spring = spring;
         r.elastic = spring;
         r.stored_energy = k > 0.0 ? spring.squaredNorm() / (2.0 * k) : 0.0;
@@ -108,6 +115,7 @@ public:
     }
 
 private:
+    static constexpr double largest_scale = 0x1p512; // above the root of the largest double
     double mu_;
 };
 
