@@ -161,6 +161,52 @@ TEST_CASE("friction: a rigid rotation of the pair turns the spring with it, its 
     CHECK((spring - turned).norm() < 1e-3 * spring0.norm());
 }
 
+TEST_CASE("friction: the degenerate cases give finite forces: a spring along the normal, no "
+          "force and no limit, a bonded contact at rest") {
+    // Coulomb clamps its tangent-plane and sliding scales instead of branching: 0/0 and x/0
+    // must still give what the branches gave.
+    const Coulomb friction{0.3};
+    Contact<2> c{};
+    c.normal = Vec<2>{0.6, 0.8};
+    NormalResponse n{};
+    n.tangential_stiffness = 500.0;
+    const double dt = 1e-6;
+    const auto finite = [](const Vec<2>& v) {
+        return std::isfinite(v.x()) && std::isfinite(v.y());
+    };
+
+    // A spring that lies along the new normal has nothing in the tangent plane: it is dropped.
+    Coulomb::History<2> along{Vec<2>(2.0 * c.normal)};
+    c.relative_velocity = Vec<2>{0.8, -0.6}; // tangential
+    auto r = friction.respond(c, along, n, 10.0, false, dt);
+    CHECK(finite(r.force));
+    CHECK(r.force.isApprox(-500.0 * dt * c.relative_velocity, 1e-12)); // the increment alone
+    CHECK_FALSE(r.sliding);
+
+    // No spring, no motion, no normal force (limit 0): no force, not sliding, not NaN.
+    Coulomb::History<2> rest{};
+    c.relative_velocity = Vec<2>::Zero();
+    r = friction.respond(c, rest, n, 0.0, false, dt);
+    CHECK(r.force == Vec<2>::Zero());
+    CHECK(rest.spring == Vec<2>::Zero());
+    CHECK_FALSE(r.sliding);
+
+    // Bonded (no limit) at rest and in motion: the spring is kept, whole.
+    r = friction.respond(c, rest, n, 0.0, true, dt);
+    CHECK(r.force == Vec<2>::Zero());
+    c.relative_velocity = Vec<2>{0.8, -0.6};
+    r = friction.respond(c, rest, n, 0.0, true, dt);
+    CHECK(r.force.isApprox(-500.0 * dt * c.relative_velocity, 1e-12));
+    CHECK_FALSE(r.sliding);
+
+    // No normal force but tangential motion: it slides at once, with no force.
+    Coulomb::History<2> pushed{};
+    r = friction.respond(c, pushed, n, 0.0, false, dt);
+    CHECK(r.sliding);
+    CHECK(r.force == Vec<2>::Zero());
+    CHECK(pushed.spring == Vec<2>::Zero());
+}
+
 TEST_CASE("friction: bad parameters throw invalid_parameter") {
     CHECK_THROWS_AS(Coulomb(-0.1), invalid_parameter);
     CHECK_THROWS_AS(Coulomb(std::nan("")), invalid_parameter);
