@@ -8,7 +8,8 @@
 # settled bed's first lift and collapse) and per 1 s window. A long-run target (about 25 minutes
 # on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "Fluctuations of the wet 2D bed".
 #   bench/safire/thesis_2d_wet_rms.sh SAFIRE OUT_DIR
-# OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_wet_rms.md the table.
+# OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_wet_rms.md the table. A case whose
+# complete summary is already in OUT_DIR is not run again, so a study can be extended by cases.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 safire=$(realpath "$1")
@@ -29,6 +30,10 @@ run() {
     if [ "$1" != dry ]; then
         name=wet_${1%:*}_${1#*:} base=thesis_2d_wet
         edit="s|^volume_hat = [^#]*|volume_hat = ${1%:*} |; s|^contact_angle = [^#]*|contact_angle = ${1#*:} |"
+    fi
+    if python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$out/$name.json" 2> /dev/null
+    then
+        return
     fi
     mkdir -p "$out/$name"
     cp "$out/$base/settled.bed" "$out/$name/"
