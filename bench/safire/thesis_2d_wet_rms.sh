@@ -8,7 +8,8 @@
 # settled bed's first lift and collapse) and per 1 s window. A long-run target (about 25 minutes
 # on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "Fluctuations of the wet 2D bed".
 #   bench/safire/thesis_2d_wet_rms.sh SAFIRE OUT_DIR
-# OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_wet_rms.md the table. A case whose
+# OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_wet_rms.md the table and
+# OUT_DIR/rms_against_volume.png the RMS against V^ (as Fig. 3.29). A case whose
 # complete summary is already in OUT_DIR is not run again, so a study can be extended by cases.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -49,9 +50,10 @@ python3 - "$root/bench/safire/wet" "$out" "$start" "$duration" dry $cases \
     > "$out/results_wet_rms.md" <<'PY'
 import json, math, sys
 sys.path.insert(0, sys.argv[1])
-from report import fluctuation  # bench/safire/wet/report.py: mean and RMS over [t0, t1)
+from report import fluctuation, plot  # bench/safire/wet/report.py: mean and RMS over [t0, t1)
 out, t0, t1, cases = sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), sys.argv[5:]
 windows = [(t0 + k, min(t0 + k + 1, t1)) for k in range(int(math.ceil(t1 - t0)))]
+theta_0, others, dry = [], [], float("nan")
 print("| bed | V^ | theta (deg) | mean dp / weight | RMS dp (Pa) | RMS per 1 s window (Pa) "
       "| bridges at end | liquid start / end (m^3) | wall s / sim s |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
@@ -67,5 +69,14 @@ for c in cases:
     print(f"| {name} | {volume} | {angle} | {mean / summary['bed_weight_per_area']:.3f} | {rms:.0f} "
           f"| {per} | {summary.get('bridges_at_end', '-')} | {liquid} "
           f"| {summary['wall_seconds_per_simulated_second']:.0f} |")
+    if c == "dry":
+        dry = rms
+    elif float(angle) == 0:
+        theta_0.append((float(volume), rms))
+    else:
+        others.append((float(volume), rms, f"safire wet, theta = {angle} deg"))
+plot(out, "rms_against_volume.png", theta_0, "RMS of bed pressure drop (Pa)",
+     f"thesis 2D bed, six nozzles, u0 = 1.2 m/s: RMS over {t0:g}-{t1:g} s", others,
+     [(dry, f"safire dry {dry:.0f} Pa")])
 PY
 cat "$out/results_wet_rms.md"
