@@ -171,15 +171,12 @@ TEST_CASE("friction: the degenerate cases give finite forces: a spring along the
     NormalResponse n{};
     n.tangential_stiffness = 500.0;
     const double dt = 1e-6;
-    const auto finite = [](const Vec<2>& v) {
-        return std::isfinite(v.x()) && std::isfinite(v.y());
-    };
 
     // A spring that lies along the new normal has nothing in the tangent plane: it is dropped.
     Coulomb::History<2> along{Vec<2>(2.0 * c.normal)};
     c.relative_velocity = Vec<2>{0.8, -0.6}; // tangential
     auto r = friction.respond(c, along, n, 10.0, false, dt);
-    CHECK(finite(r.force));
+    CHECK(r.force.allFinite());
     CHECK(r.force.isApprox(-500.0 * dt * c.relative_velocity, 1e-12)); // the increment alone
     CHECK_FALSE(r.sliding);
 
