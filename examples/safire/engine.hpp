@@ -13,11 +13,12 @@
 // Nothing depends on the order threads finish in: a run is bit-identical for any thread count.
 //
 // Bridges (a law with a LiquidBridge or SolidBridge part, bridge_parts.hpp):
-//   - liquid: the engine holds the particles' films (LiquidFilms, filled by wet()); before the
-//     forces of step 3, every pair and wall slot that may form (surfaces touching) or rupture
-//     (gap >= h_c) a bridge is updated serially, in slot order, so which bridge draws a shared
-//     film first never depends on the threads; a slot dropped at a rebuild is updated once more
-//     (its gap is beyond reach >= h_c: its bridge ruptures and the liquid returns);
+//   - liquid: the engine holds the particles' films (LiquidFilms, filled by wet()); every pair
+//     and wall slot that may form (surfaces touching) or rupture (gap >= h_c) a bridge is set
+//     aside by step 3's pass and updated after it, serially, in slot order, so which bridge draws
+//     a shared film first never depends on the threads, each followed by its force; a slot dropped
+//     at a rebuild is updated once more (its gap is beyond reach >= h_c: its bridge ruptures and
+//     the liquid returns);
 //   - solid: while a temperature is set (set_temperature), each pair's necks are updated right
 //     after its force in step 3 (each slot touches only its own history). Walls do not sinter:
 //     the thesis' necks form "between any contacting particles" (Mikami 1998, 3.5.1, item 2).
@@ -487,8 +488,10 @@ private:
     COHESIVE_FLATTEN void pair_slot_force(std::int64_t k, double dt,
                                           const cohesive::SinteringStep& sintering);
     COHESIVE_FLATTEN void wall_slot_force(std::int64_t k, double dt);
-    // Liquid laws: forms and ruptures bridges, serially in slot order (see the top).
-    void update_liquid_bridges() requires liquid;
+    // Liquid laws: every slot's force, with the bridges that form or rupture updated first,
+    // serially in slot order (see the top).
+    void forces_and_liquid_bridges(double dt,
+                                   const cohesive::SinteringStep& sintering) requires liquid;
     void restore_films(const std::vector<Units>& units, double quantum) requires liquid;
 
     void gather(std::int64_t p) {
@@ -536,8 +539,8 @@ private:
     std::vector<PairOut> pair_out_;
     std::vector<WallOut> wall_out_;
     std::vector<std::uint32_t> pair_first_, j_first_, j_slots_, wall_first_;
-    // Liquid laws: per thread, the pair slots whose bridge may form or rupture this step.
-    std::vector<std::vector<std::uint32_t>> bridge_candidates_;
+    // Liquid laws: per thread, the pair and wall slots whose bridge may form or rupture this step.
+    std::vector<std::vector<std::uint32_t>> pair_candidates_, wall_candidates_;
 
     [[no_unique_address]] Films films_ = dry_films();
     double temperature_ = 0.0;    // solid laws: 0 = not sintering
@@ -688,23 +691,25 @@ void Engine<Dim, Law>::rebuild() {
 template <int Dim, class Law>
 void Engine<Dim, Law>::compute_forces() {
     const double dt = config_.step;
-    if constexpr (liquid)
-        update_liquid_bridges();
     // Mikami 1998, 3.5.1: the step's sintering conditions, once per step for the whole bed.
     cohesive::SinteringStep sintering{dt, 0.0, 0.0};
     if constexpr (solid)
         if (temperature_ > 0.0 && time_ >= sintering_from_)
             sintering =
                 particle_law_.template part<BridgeParts<Law>::solid_index>().step(dt, temperature_);
-    const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
+    if constexpr (liquid) {
+        forces_and_liquid_bridges(dt, sintering);
+    } else {
+        const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
 #pragma omp parallel if (parallel())
-    {
+        {
 #pragma omp for schedule(static) nowait
-        for (std::int64_t k = 0; k < pairs; ++k)
-            pair_slot_force(k, dt, sintering);
+            for (std::int64_t k = 0; k < pairs; ++k)
+                pair_slot_force(k, dt, sintering);
 #pragma omp for schedule(static)
-        for (std::int64_t k = 0; k < walls; ++k)
-            wall_slot_force(k, dt);
+            for (std::int64_t k = 0; k < walls; ++k)
+                wall_slot_force(k, dt);
+        }
     }
 }
 
@@ -742,14 +747,17 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::update_liquid_bridges() requires liquid {
+void Engine<Dim, Law>::forces_and_liquid_bridges(
+    double dt, const cohesive::SinteringStep& sintering) requires liquid {
     constexpr std::size_t part = BridgeParts<Law>::liquid_index;
     // A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: the slots clearly outside
-    // both skip the contact geometry (the margin keeps the test conservative; the part decides
-    // on the exact gap). The test reads only its own slot, so the slots that pass it are found
-    // in parallel, each thread's in a contiguous range; they are then updated serially in slot
-    // order, as the films they share require.
-    const auto may_change = [&](std::int64_t k) {
+    // both cannot change (the margin keeps the test conservative; the part decides on the exact
+    // gap), and their forces are computed at once, in parallel. The others, the candidates, are
+    // set aside in slot order (each thread's in its contiguous range), then updated serially, as
+    // the films they share require, each followed by its force. A slot's force reads only its
+    // own history, so this is the order "update every slot, then every force" to the bit, in
+    // one pass over the slots instead of two.
+    const auto pair_may_change = [&](std::int64_t k) {
         const std::uint32_t i = pair_i(k), j = pair_j(k);
         const auto& bridge = std::get<part>(pair_history_[k].parts);
         const double touch = r_[i] + r_[j], distance2 = (x_[j] - x_[i]).squaredNorm();
@@ -757,25 +765,50 @@ void Engine<Dim, Law>::update_liquid_bridges() requires liquid {
         return bridge.bridged() ? distance2 >= held * held
                                 : distance2 <= (touch + margin) * (touch + margin);
     };
-    const std::int64_t pairs = pair_key_.size();
+    const auto wall_may_change = [&](std::int64_t k) {
+        const std::uint32_t p = wall_particle(k);
+        const auto& bridge = std::get<part>(wall_history_[k].parts);
+        const auto& wall = config_.walls[wall_index(k)];
+        const double gap = (x_[p] - wall.point).dot(wall.normal) - r_[p];
+        const double margin = 1e-9 * r_[p];
+        return bridge.bridged() ? gap >= bridge.rupture_gap - margin : gap <= margin;
+    };
+    const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
     const int threads = parallel() ? omp_get_max_threads() : 1;
-    bridge_candidates_.resize(static_cast<std::size_t>(threads));
+    pair_candidates_.resize(static_cast<std::size_t>(threads));
+    wall_candidates_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
-        auto& mine = bridge_candidates_[static_cast<std::size_t>(omp_get_thread_num())];
-        mine.clear();
-        const auto [begin, end] = thread_range(pairs);
-        for (std::int64_t k = begin; k < end; ++k)
-            if (may_change(k))
-                mine.push_back(static_cast<std::uint32_t>(k));
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        auto &my_pairs = pair_candidates_[t], &my_walls = wall_candidates_[t];
+        my_pairs.clear();
+        my_walls.clear();
+        const auto [pair_begin, pair_end] = thread_range(pairs);
+        for (std::int64_t k = pair_begin; k < pair_end; ++k) {
+            if (pair_may_change(k))
+                my_pairs.push_back(static_cast<std::uint32_t>(k));
+            else
+                pair_slot_force(k, dt, sintering);
+        }
+        const auto [wall_begin, wall_end] = thread_range(walls);
+        for (std::int64_t k = wall_begin; k < wall_end; ++k) {
+            if (wall_may_change(k))
+                my_walls.push_back(static_cast<std::uint32_t>(k));
+            else
+                wall_slot_force(k, dt);
+        }
     }
-    for (const auto& candidates : bridge_candidates_)
-        for (const std::uint32_t k : candidates)
+    for (const auto& candidates : pair_candidates_)
+        for (const std::uint32_t k : candidates) {
             particle_law_.update(pair_contact(k), pair_history_[k], films_, pair_i(k), pair_j(k));
-    const std::size_t walls = wall_key_.size();
-    for (std::size_t k = 0; k < walls; ++k)
-        wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
-                         cohesive::LiquidFilms::no_particle);
+            pair_slot_force(k, dt, sintering);
+        }
+    for (const auto& candidates : wall_candidates_)
+        for (const std::uint32_t k : candidates) {
+            wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
+                             cohesive::LiquidFilms::no_particle);
+            wall_slot_force(k, dt);
+        }
 }
 
 template <int Dim, class Law>
