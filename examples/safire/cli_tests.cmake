@@ -25,3 +25,21 @@ add_test(NAME safire_umf_reports_u_mf_and_the_liquid_conserved
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/umf_test -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/umf_test.cmake)
 set_tests_properties(safire_umf_reports_u_mf_and_the_liquid_conserved PROPERTIES LABELS "cli")
+
+# `safire run` of a wet and of a sintering bed, each on a porous plate: every output, and the
+# series' liquid (conserved) or necks (grown).
+foreach(bridge liquid solid)
+    if(bridge STREQUAL "liquid")
+        set(_args -DSCENE=${_scenes}/short_wet.toml -DDURATION=0.1 "-DCELLS=5, 11"
+                  -DVELOCITY=1.2)
+    else()
+        # 0.005005 s: past a whole number of gas steps (1e-5 s), so the tenth row falls due.
+        set(_args -DSCENE=${_scenes}/short_solid.toml -DDURATION=0.005005 "-DCELLS=4, 8"
+                  -DVELOCITY=0.26)
+    endif()
+    add_test(NAME safire_run_leaves_its_outputs_${bridge}
+             COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire> ${_args} -DBRIDGE=${bridge}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_test_${bridge} -P
+                     ${CMAKE_CURRENT_SOURCE_DIR}/run_test.cmake)
+    set_tests_properties(safire_run_leaves_its_outputs_${bridge} PROPERTIES LABELS "cli")
+endforeach()

@@ -1,12 +1,11 @@
 #pragma once
-// The loop of a run and its outputs, shared by the DEM-only run (`safire dem`) and the gas
-// coupling (`safire run`): before every step a coupling callback may set the external forces;
-// after it the outputs fall due on the simulated clock (so a restarted run writes the same
-// files at the same times):
+// The loop of a DEM-only run (`safire dem`) and its outputs: before every step a coupling
+// callback may set the external forces; after it the outputs fall due on the simulated clock
+// (so a restarted run writes the same files at the same times):
 //   - VTK particle files <dir>/particles_NNNNNN.vtk   (output.vtk_every)
 //   - PNG snapshots      <dir>/bed_NNNNNN.png         (output.png_every)
-//   - a CSV time series  <dir>/series.csv             (output.csv_every; with bridges also
-//     their number and, wet, the liquid volume in all and in bridges)
+//   - a CSV time series  <dir>/series.csv             (output.csv_every, SeriesCsv; the
+//     fluidized-bed run `safire run` writes it too)
 //   - a checkpoint       <dir>/checkpoint.state       (output.checkpoint_every, atomic)
 // and a progress line on stderr.
 //
@@ -38,7 +37,8 @@ struct BedSummary {
     double distributor_force = 0.0;    // particles' push on the distributor plate (N)
     double distributor_pressure = 0.0; // that force per plate area (Pa); 2D: per d_p depth
     std::size_t bridges = 0;           // live liquid bridges or necked contacts (walls included)
-    double liquid_volume = 0.0;        // wet: films + bridges (m^3), constant over a run
+    double mean_neck_radius = 0.0; // solid: one neck's radius, mean over the necked contacts (m)
+    double liquid_volume = 0.0;    // wet: films + bridges (m^3), constant over a run
     double bridge_liquid_volume = 0.0; // wet: the particle liquid held by bridges (m^3)
 };
 
@@ -72,6 +72,8 @@ BedSummary summarize(const E& e) {
         area *= e.size() ? 2.0 * e.radii()[0] : 1.0;
     s.distributor_pressure = s.distributor_force / area;
     s.bridges = e.bridge_count();
+    if constexpr (E::solid)
+        s.mean_neck_radius = e.mean_neck_radius();
     if constexpr (E::liquid) {
         s.liquid_volume = liquid_volume(e);
         s.bridge_liquid_volume = e.films().to_volume(e.bridge_units());
@@ -79,25 +81,42 @@ BedSummary summarize(const E& e) {
     return s;
 }
 
-// The summary's lines on cohesion: the bridges at the end and, wet, the liquid at the start and
-// at the end of a run (equal: the engine counts liquid in integer units).
+// The summary's lines on cohesion: the bridges at the end, solid, their mean neck radius, and,
+// wet, the liquid at the start and at the end of a run (equal: the engine counts liquid in
+// integer units).
 template <class E, class Report>
 void report_cohesion(Report& r, const E& e, const BedSummary& at_start) {
     if constexpr (E::law_type::has_cohesion)
         r.add("bridges_at_end", static_cast<double>(e.bridge_count()));
+    if constexpr (E::solid)
+        r.add("mean_neck_radius_at_end", e.mean_neck_radius(), "m");
     if constexpr (E::liquid) {
         r.add("liquid_volume_at_start", at_start.liquid_volume, "m^3");
         r.add("liquid_volume_at_end", liquid_volume(e), "m^3");
     }
 }
 
-template <class E>
-class RunOutputs {
-public:
-    // Called when a checkpoint is written, so a coupled code can save its own state beside it.
-    std::function<void(const std::filesystem::path& directory)> on_checkpoint;
+namespace detail {
+// Outputs every `every` s of simulated time (0 = never): the index of the first one after t,
+// and whether one fell due at t (advancing `next` past it).
+inline long next_index(double t, double every) {
+    return every > 0.0 ? static_cast<long>(std::floor(t / every + 1e-9)) + 1 : 0;
+}
+inline bool due(double t, double every, long& next) {
+    if (every <= 0.0 || t < static_cast<double>(next) * every)
+        return false;
+    next = static_cast<long>(std::floor(t / every)) + 1;
+    return true;
+}
+} // namespace detail
 
-    RunOutputs(const Scene& s, const E& e) : scene_(s) {
+// <dir>/series.csv, a row every output.csv_every s: the bed's summary (BedSummary) and, with
+// bridges, their number; solid, the mean neck radius; wet, the liquid in all and in bridges
+// (the first is constant over a run). A run that starts from a checkpoint appends to it.
+template <class E>
+class SeriesCsv {
+public:
+    SeriesCsv(const Scene& s, const E& e) : every_(s.csv_every) {
         std::filesystem::create_directories(s.output_directory);
         const auto series = s.output_directory / "series.csv";
         const bool fresh = !std::filesystem::exists(series) || e.time() == 0.0;
@@ -110,40 +129,65 @@ public:
                     "distributor_force_N,distributor_pressure_Pa";
             if constexpr (E::law_type::has_cohesion)
                 csv_ << ",bridges";
+            if constexpr (E::solid)
+                csv_ << ",mean_neck_radius_m";
             if constexpr (E::liquid)
                 csv_ << ",liquid_volume_m3,bridge_liquid_volume_m3";
             csv_ << "\n";
         }
-        next_vtk_ = next_index(e.time(), s.vtk_every);
-        next_png_ = next_index(e.time(), s.png_every);
-        next_csv_ = next_index(e.time(), s.csv_every);
-        next_checkpoint_ = next_index(e.time(), s.checkpoint_every);
+        next_ = detail::next_index(e.time(), every_);
+    }
+
+    // Writes a row if one fell due by the engine's time.
+    void after_step(const E& e) {
+        const double t = e.time() + 1e-9 * e.time_step(); // rounding of the summed steps
+        if (!detail::due(t, every_, next_))
+            return;
+        const auto s = summarize(e);
+        csv_ << e.time() << "," << s.kinetic_energy << "," << s.mean_coordination << ","
+             << s.bed_height << "," << s.distributor_force << "," << s.distributor_pressure;
+        if constexpr (E::law_type::has_cohesion)
+            csv_ << "," << s.bridges;
+        if constexpr (E::solid)
+            csv_ << "," << s.mean_neck_radius;
+        if constexpr (E::liquid)
+            csv_ << "," << s.liquid_volume << "," << s.bridge_liquid_volume;
+        csv_ << "\n";
+        csv_.flush();
+    }
+
+private:
+    double every_;
+    std::ofstream csv_;
+    long next_ = 0;
+};
+
+template <class E>
+class RunOutputs {
+public:
+    // Called when a checkpoint is written, so a coupled code can save its own state beside it.
+    std::function<void(const std::filesystem::path& directory)> on_checkpoint;
+
+    RunOutputs(const Scene& s, const E& e) : scene_(s), series_(s, e) {
+        next_vtk_ = detail::next_index(e.time(), s.vtk_every);
+        next_png_ = detail::next_index(e.time(), s.png_every);
+        next_checkpoint_ = detail::next_index(e.time(), s.checkpoint_every);
     }
 
     void after_step(const E& e) {
         const double t = e.time() + 1e-9 * e.time_step(); // rounding of the summed steps
         const auto& dir = scene_.output_directory;
         char name[64];
-        if (due(t, scene_.vtk_every, next_vtk_)) {
+        if (detail::due(t, scene_.vtk_every, next_vtk_)) {
             std::snprintf(name, sizeof name, "particles_%06ld.vtk", next_vtk_ - 1);
             write_vtk(e, dir / name);
         }
-        if (due(t, scene_.png_every, next_png_)) {
+        if (detail::due(t, scene_.png_every, next_png_)) {
             std::snprintf(name, sizeof name, "bed_%06ld.png", next_png_ - 1);
             write_png(e, dir / name);
         }
-        if (due(t, scene_.csv_every, next_csv_)) {
-            const auto s = summarize(e);
-            csv_ << e.time() << "," << s.kinetic_energy << "," << s.mean_coordination << ","
-                 << s.bed_height << "," << s.distributor_force << "," << s.distributor_pressure;
-            if constexpr (E::law_type::has_cohesion)
-                csv_ << "," << s.bridges;
-            if constexpr (E::liquid)
-                csv_ << "," << s.liquid_volume << "," << s.bridge_liquid_volume;
-            csv_ << "\n";
-            csv_.flush();
-        }
-        if (due(t, scene_.checkpoint_every, next_checkpoint_)) {
+        series_.after_step(e);
+        if (detail::due(t, scene_.checkpoint_every, next_checkpoint_)) {
             save_state(e, law_name_of(e), scene_.checkpoint_file());
             if (on_checkpoint)
                 on_checkpoint(dir);
@@ -151,19 +195,9 @@ public:
     }
 
 private:
-    static long next_index(double t, double every) {
-        return every > 0.0 ? static_cast<long>(std::floor(t / every + 1e-9)) + 1 : 0;
-    }
-    static bool due(double t, double every, long& next) {
-        if (every <= 0.0 || t < static_cast<double>(next) * every)
-            return false;
-        next = static_cast<long>(std::floor(t / every)) + 1;
-        return true;
-    }
-
     const Scene& scene_;
-    std::ofstream csv_;
-    long next_vtk_ = 0, next_png_ = 0, next_csv_ = 0, next_checkpoint_ = 0;
+    SeriesCsv<E> series_;
+    long next_vtk_ = 0, next_png_ = 0, next_checkpoint_ = 0;
 };
 
 // Steps the engine to t_end with the outputs and a progress line; before_step(engine) is

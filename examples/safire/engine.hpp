@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <span>
 #include <sstream>
@@ -223,6 +224,22 @@ public:
         for (const History& h : wall_history_)
             n += bridged(h);
         return n;
+    }
+    // Solid laws: the mean radius x of one neck over the bonded contacts, pair and wall slots
+    // (m); 0 while none is bonded. Each contact holds the law's n equal necks (Mikami 1998,
+    // 3.5.1, assumption 5).
+    double mean_neck_radius() const requires solid {
+        double sum = 0.0;
+        std::size_t bonds = 0;
+        for (const auto* slots : {&pair_history_, &wall_history_})
+            for (const History& h : *slots) {
+                const auto& neck = std::get<BridgeParts<Law>::solid_index>(h.parts);
+                if (neck.bonded()) {
+                    sum += neck.neck_radius;
+                    ++bonds;
+                }
+            }
+        return bonds ? sum / static_cast<double>(bonds) : 0.0;
     }
     // Live bridges per particle, a wall bridge counted for its particle.
     std::vector<int> bridges_per_particle() const {

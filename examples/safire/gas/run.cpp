@@ -2,7 +2,8 @@
 // (`safire settle`) fluidized by the gas of its [gas] table for [run] duration. Leaves in the
 // output directory the bed pressure drop (pressure_drop.csv, pressure_drop.png), gas maps
 // (gas_NNNN.vtk every output.vtk_every; voidage_NNNN.png and the particles' snapshot bed_NNNN.png,
-// the centre slice of a 3D bed, every output.png_every) and summary.txt; prints the summary
+// the centre slice of a 3D bed, every output.png_every), the bed's time series (series.csv, every
+// output.csv_every: bridges, necks, liquid; driver.hpp) and summary.txt; prints the summary
 // (--json: as JSON).
 
 #include "../driver.hpp"
@@ -18,7 +19,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <type_traits>
 
 namespace safire {
 namespace {
@@ -50,12 +53,17 @@ std::string run_bed(const std::vector<std::string>& args) {
         const BedSummary at_start = summarize(engine);
         return gas::with_drag(g, [&](auto drag) {
             gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
+            std::optional<SeriesCsv<std::decay_t<decltype(engine)>>> series;
+            if (scene.csv_every > 0.0)
+                series.emplace(scene, engine);
             const auto wall0 = std::chrono::steady_clock::now();
             Progress progress("run", 0.0, duration, 0);
             int vtk = 0, png = 0;
             double next_vtk = 0.0, next_png = 0.0;
             while (engine.time() < duration - 0.5 * engine.time_step()) {
                 bed.step();
+                if (series)
+                    series->after_step(engine);
                 progress.update(engine.time(), engine.steps());
                 if (scene.vtk_every > 0.0 && engine.time() >= next_vtk) {
                     gas::write_gas_vtk(out / numbered("gas", vtk++, "vtk"), bed.coupling());
@@ -105,6 +113,8 @@ std::string run_bed(const std::vector<std::string>& args) {
             r.add("threads", threads);
             r.add("peak_memory_bytes", static_cast<double>(peak_memory_bytes()));
             r.add_text("pressure_drop_csv", (out / "pressure_drop.csv").string());
+            if (series)
+                r.add_text("series_csv", (out / "series.csv").string());
             r.add_text("pressure_drop_png", plotted ? (out / "pressure_drop.png").string()
                                                     : "not drawn: gnuplot not found");
             std::ofstream(out / "summary.txt") << r.str(false);
