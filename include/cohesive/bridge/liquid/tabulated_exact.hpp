@@ -24,9 +24,13 @@ namespace cohesive {
 
 namespace bridge_table {
 
-// A uniform axis: node i at start + i * step, i in [0, count).
+// A uniform axis: node i at start + i * step, i in [0, count). A lookup multiplies by
+// per_step = 1 / step instead of dividing by step: a bridge force in a bed looks up its gap
+// every step, and a division there costs several multiplications' time.
 struct Axis {
-    double start, step;
+    constexpr Axis(double start_, double step_, int count_)
+        : start(start_), step(step_), per_step(1.0 / step_), count(count_) {}
+    double start, step, per_step;
     int count;
 };
 
@@ -37,7 +41,7 @@ struct Linear {
 };
 
 inline Linear linear(const Axis& a, double x) {
-    const double s = (x - a.start) / a.step;
+    const double s = (x - a.start) * a.per_step;
     const int first = std::clamp(static_cast<int>(s), 0, a.count - 2);
     return {first, s - first};
 }
@@ -49,11 +53,12 @@ struct Cubic {
 };
 
 inline Cubic cubic(const Axis& a, double x) {
-    const double s = (x - a.start) / a.step;
+    const double s = (x - a.start) * a.per_step;
     const int first = std::clamp(static_cast<int>(s) - 1, 0, a.count - 4);
     const double t0 = s - first, t1 = t0 - 1.0, t2 = t0 - 2.0, t3 = t0 - 3.0;
+    constexpr double sixth = 1.0 / 6.0; // a multiplication: x / 6 would stay a division
     return {first,
-            {-t1 * t2 * t3 / 6.0, t0 * t2 * t3 / 2.0, -t0 * t1 * t3 / 2.0, t0 * t1 * t2 / 6.0}};
+            {-t1 * t2 * t3 * sixth, t0 * t2 * t3 * 0.5, -t0 * t1 * t3 * 0.5, t0 * t1 * t2 * sixth}};
 }
 
 // One geometry's table: rupture[iv][it], force[iv][it][iq] and filling[iv][it][iq] (the
@@ -111,6 +116,7 @@ public:
     // evaluation interpolates along the gap only (force_model.hpp, PreparedForceModel).
     struct Prepared {
         double rupture_gap_hat = 0.0;                   // h_c^
+        double per_rupture_gap_hat = 0.0;               // 1 / h_c^
         double volume_weight = 0.0, angle_weight = 0.0; // fractions of a step above the nodes
         int first = 0;                                  // offset of the low corner's q row
     };
@@ -121,8 +127,8 @@ public:
         const double a = clamp(t.angle, contact_angle);
         const auto sv = bridge_table::linear(t.ln_volume, x);
         const auto sa = bridge_table::linear(t.angle, a);
-        return {rupture_gap(t, x, a), sv.t, sa.t,
-                (sv.first * t.angle.count + sa.first) * t.gap.count};
+        const double hc = rupture_gap(t, x, a);
+        return {hc, 1.0 / hc, sv.t, sa.t, (sv.first * t.angle.count + sa.first) * t.gap.count};
     }
 
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
@@ -165,7 +171,8 @@ private:
         const double hc = p.rupture_gap_hat;
         if (gap_hat >= hc)
             return 0.0;
-        const double u = gap_hat > 0.0 ? gap_hat / hc : 0.0;
+        // h^ / h_c^ by the prepared reciprocal, at most 1 (its rounding may give 1 + ulp).
+        const double u = gap_hat > 0.0 ? std::min(1.0, gap_hat * p.per_rupture_gap_hat) : 0.0;
         const auto sq = bridge_table::cubic(t.gap, std::sqrt(u / (1.0 + std::sqrt(1.0 - u))));
         const int nq = t.gap.count, next_angle = nq, next_volume = t.angle.count * nq;
         const auto along_gap = [&](int offset) {
