@@ -117,6 +117,15 @@ TEST_CASE("table: the prepared force is the table's interpolation, across its bo
         for (const auto& [v, theta] : points) {
             const auto p = model.prepare(g, v, theta);
             CHECK(p.rupture_gap_hat == model.rupture_gap_hat(g, v, theta));
+            // The last gap below rupture, where h / h_c is 1 to rounding: the force stays
+            // finite, attractive and continuous (one ulp of h / h_c moves q by at most
+            // sqrt(ulp) ~ 1.5e-8 at the fold).
+            const double last = std::nextafter(p.rupture_gap_hat, 0.0);
+            const double at_fold = model.force_hat(g, p, last);
+            REQUIRE(std::isfinite(at_fold));
+            CHECK(at_fold > 0.0);
+            CHECK(at_fold ==
+                  Approx(model.force_hat(g, p, std::nextafter(last, 0.0))).epsilon(1e-7));
             for (int n = 0; n < 8; ++n) {
                 const double h = (n == 0 ? -0.01 : 1.02 * unit(rng)) * p.rupture_gap_hat;
                 const double prepared = model.force_hat(g, p, h);

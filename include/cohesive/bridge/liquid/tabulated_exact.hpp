@@ -116,7 +116,6 @@ public:
     // evaluation interpolates along the gap only (force_model.hpp, PreparedForceModel).
     struct Prepared {
         double rupture_gap_hat = 0.0;                   // h_c^
-        double per_rupture_gap_hat = 0.0;               // 1 / h_c^
         double volume_weight = 0.0, angle_weight = 0.0; // fractions of a step above the nodes
         int first = 0;                                  // offset of the low corner's q row
     };
@@ -127,8 +126,8 @@ public:
         const double a = clamp(t.angle, contact_angle);
         const auto sv = bridge_table::linear(t.ln_volume, x);
         const auto sa = bridge_table::linear(t.angle, a);
-        const double hc = rupture_gap(t, x, a);
-        return {hc, 1.0 / hc, sv.t, sa.t, (sv.first * t.angle.count + sa.first) * t.gap.count};
+        return {rupture_gap(t, x, a), sv.t, sa.t,
+                (sv.first * t.angle.count + sa.first) * t.gap.count};
     }
 
     double force_hat(BridgeGeometry g, double volume_hat, double contact_angle,
@@ -171,8 +170,11 @@ private:
         const double hc = p.rupture_gap_hat;
         if (gap_hat >= hc)
             return 0.0;
-        // h^ / h_c^ by the prepared reciprocal, at most 1 (its rounding may give 1 + ulp).
-        const double u = gap_hat > 0.0 ? std::min(1.0, gap_hat * p.per_rupture_gap_hat) : 0.0;
+        // A division, not a prepared reciprocal: 1 / h_c^ in Prepared would bring padding into
+        // the wet contact history (after Prepared's int, before the 16-byte aligned spring),
+        // and padding carries stray bytes into a state file, different from run to run (the
+        // restart test compares files).
+        const double u = gap_hat > 0.0 ? gap_hat / hc : 0.0;
         const auto sq = bridge_table::cubic(t.gap, std::sqrt(u / (1.0 + std::sqrt(1.0 - u))));
         const int nq = t.gap.count, next_angle = nq, next_volume = t.angle.count * nq;
         const auto along_gap = [&](int offset) {
