@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -112,7 +113,9 @@ inline bool due(double t, double every, long& next) {
 
 // <dir>/series.csv, a row every output.csv_every s: the bed's summary (BedSummary) and, with
 // bridges, their number; solid, the mean neck radius; wet, the liquid in all and in bridges
-// (the first is constant over a run). A run that starts from a checkpoint appends to it.
+// (the first is constant over a run). A run that starts from a checkpoint continues it: the
+// rows after the checkpoint's time, which the run it restarts may have written before it
+// stopped, are dropped, so the file reads as one run's.
 template <class E>
 class SeriesCsv {
 public:
@@ -120,6 +123,8 @@ public:
         std::filesystem::create_directories(s.output_directory);
         const auto series = s.output_directory / "series.csv";
         const bool fresh = !std::filesystem::exists(series) || e.time() == 0.0;
+        if (!fresh) // a row is printed to 10 digits: half a step tells its time from the next's
+            keep_rows_until(series, e.time() + 0.5 * e.time_step());
         csv_.open(series, fresh ? std::ios::trunc : std::ios::app);
         if (!csv_)
             throw run_error("cannot write '" + series.string() + "'");
@@ -157,6 +162,17 @@ public:
     }
 
 private:
+    // Rewrites the file with its header and the rows of time <= t.
+    static void keep_rows_until(const std::filesystem::path& file, double t) {
+        std::ifstream in(file);
+        std::string line, kept;
+        for (bool header = true; std::getline(in, line); header = false)
+            if (header || std::strtod(line.c_str(), nullptr) <= t)
+                kept += line + "\n";
+        in.close();
+        std::ofstream(file, std::ios::trunc) << kept;
+    }
+
     double every_;
     std::ofstream csv_;
     long next_ = 0;
