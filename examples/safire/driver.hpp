@@ -103,6 +103,11 @@ namespace detail {
 inline long next_index(double t, double every) {
     return every > 0.0 ? static_cast<long>(std::floor(t / every + 1e-9)) + 1 : 0;
 }
+// The time outputs fall due at: the engine's, past the rounding of its summed steps.
+template <class E>
+double output_time(const E& e) {
+    return e.time() + 1e-9 * e.time_step();
+}
 inline bool due(double t, double every, long& next) {
     if (every <= 0.0 || t < static_cast<double>(next) * every)
         return false;
@@ -145,8 +150,7 @@ public:
 
     // Writes a row if one fell due by the engine's time.
     void after_step(const E& e) {
-        const double t = e.time() + 1e-9 * e.time_step(); // rounding of the summed steps
-        if (!detail::due(t, every_, next_))
+        if (!detail::due(detail::output_time(e), every_, next_))
             return;
         const auto s = summarize(e);
         csv_ << e.time() << "," << s.kinetic_energy << "," << s.mean_coordination << ","
@@ -191,7 +195,7 @@ public:
     }
 
     void after_step(const E& e) {
-        const double t = e.time() + 1e-9 * e.time_step(); // rounding of the summed steps
+        const double t = detail::output_time(e);
         const auto& dir = scene_.output_directory;
         char name[64];
         if (detail::due(t, scene_.vtk_every, next_vtk_)) {
