@@ -282,16 +282,14 @@ public:
     // ---- state for checkpoints ----------------------------------------------------------
     // Everything the next step reads, so that a restart continues bit for bit. Archive is
     // called with each member in turn (state_io.hpp).
-    // A liquid law adds the size of its contact history (ahead of the histories, so that a file
-    // of another layout is refused by name) and the films (units per particle and the
-    // quantum), a solid law the temperature; a dry law's files are as before.
+    // The size of a contact history goes ahead of the histories, so that a file of another
+    // layout is refused by name; a liquid law adds the films (units per particle and the
+    // quantum), a solid law the temperature.
     template <class Archive>
     void save(Archive& a) const {
         a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
-        if constexpr (liquid) {
-            const std::uint64_t layout = sizeof(History);
-            a(layout);
-        }
+        const std::uint64_t layout = sizeof(History);
+        a(layout);
         a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
         if constexpr (liquid) {
             const std::vector<Units> units(films_.data(), films_.data() + films_.size());
@@ -303,15 +301,13 @@ public:
     template <class Archive>
     void load(Archive& a) {
         a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
-        if constexpr (liquid) {
-            std::uint64_t layout = 0;
-            a(layout);
-            if (layout != sizeof(History))
-                throw run_error("the state file was written by another version of safire (its "
-                                "liquid-bridge contacts are not this build's " +
-                                std::to_string(sizeof(History)) +
-                                "-byte histories): run `safire settle` again");
-        }
+        std::uint64_t layout = 0;
+        a(layout);
+        if (layout != sizeof(History))
+            throw run_error("the state file was written by another version of safire (its "
+                            "contacts are not this build's " +
+                            std::to_string(sizeof(History)) +
+                            "-byte histories): run `safire settle` again");
         a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
         if constexpr (liquid) {
             std::vector<Units> units;

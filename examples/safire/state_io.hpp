@@ -16,7 +16,8 @@
 namespace safire {
 
 namespace detail {
-constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '1'};
+// Format 02 records the contact-history size for every law (01: liquid laws only).
+constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '2'};
 
 class StateWriter {
 public:
@@ -106,8 +107,14 @@ void load_state(Engine& engine, const std::string& law_name, const std::filesyst
         throw run_error("cannot read state file '" + file.string() + "'");
     char magic[sizeof detail::state_magic] = {};
     in.read(magic, sizeof magic);
-    if (!in || std::memcmp(magic, detail::state_magic, sizeof magic) != 0)
+    constexpr std::size_t name_length = sizeof detail::state_magic - 2; // "SAFIRE", then "NN"
+    if (!in || std::memcmp(magic, detail::state_magic, name_length) != 0)
         throw run_error(file.string() + ": not a safire state file");
+    if (std::memcmp(magic, detail::state_magic, sizeof magic) != 0)
+        throw run_error(
+            file.string() + ": a state file of format " + std::string(magic + name_length, 2) +
+            " (another version of safire); " + "this one reads format " +
+            std::string(detail::state_magic + name_length, 2) + ": run `safire settle` again");
     detail::StateReader r(in, file.string());
     std::int32_t dimension = 0;
     std::vector<char> law;

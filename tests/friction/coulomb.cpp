@@ -42,7 +42,8 @@ InclineResult on_incline(double angle, double mu, bool rotation_free) {
     Body<2> b{(r - rest_overlap) * n, Vec<2>::Zero(), 0.0, r, m};
     // The spring starts loaded with the weight's downhill part (static equilibrium).
     Law::History<2> h{};
-    std::get<1>(h.parts).spring = -m * g * std::sin(angle) * down;
+    std::get<1>(h.parts) = Coulomb::History<2>::with_force(-m * g * std::sin(angle) * down,
+                                                           sphere_wall<2>(b, wall).normal);
     const double dt = law.stable_time_step(m, r, 0.0) / 10.0;
     const double inertia = sphere_inertia(r, m);
     auto f = law.interact(sphere_wall<2>(b, wall), h, 0.0);
@@ -161,31 +162,61 @@ TEST_CASE("friction: a rigid rotation of the pair turns the spring with it, its 
     CHECK((spring - turned).norm() < 1e-3 * spring0.norm());
 }
 
+TEST_CASE("friction: in 2D the spring turns with the pair too, its force vector rotated") {
+    const Law law{LinearSpringDashpot{1000.0, 0.8}, Coulomb{0.5}};
+    const double r = 1e-3, m = 1e-5, overlap = 2e-5, dt = 1e-6, omega = 200.0;
+    Vec<2> xi{-(r - overlap / 2), 0.0}, xj{r - overlap / 2, 0.0};
+    Law::History<2> h{};
+    law.interact(sphere_sphere<2>(xi, xj, Vec<2>{0, 0.005}, Vec<2>::Zero(), 0.0, 0.0, r, r, m, m),
+                 h, 1e-3);
+    const Vec<2> force0 = std::get<1>(h.parts).force(Vec<2>{1.0, 0.0});
+    REQUIRE(force0.norm() > 0.0);
+    const Eigen::Rotation2Dd step(omega * dt);
+    const int steps = static_cast<int>(std::numbers::pi / 2 / (omega * dt)); // a quarter turn
+    Vec<2> normal{1.0, 0.0};
+    for (int s = 0; s < steps; ++s) {
+        xi = step * xi;
+        xj = step * xj;
+        const auto c =
+            sphere_sphere<2>(xi, xj, cross(omega, xi), cross(omega, xj), omega, omega, r, r, m, m);
+        REQUIRE(c.tangential_velocity().norm() < 1e-12);
+        law.interact(c, h, dt);
+        normal = c.normal;
+    }
+    const Vec<2> turned = Eigen::Rotation2Dd(steps * omega * dt) * force0;
+    CHECK((std::get<1>(h.parts).force(normal) - turned).norm() < 1e-12 * force0.norm());
+    // j's history (mirrored) gives j the opposite force.
+    CHECK(std::get<1>(h.mirrored().parts).force(-normal) == -std::get<1>(h.parts).force(normal));
+}
+
 TEST_CASE("friction: the degenerate cases give finite forces: a spring along the normal, no "
           "force and no limit, a bonded contact at rest") {
     // Coulomb clamps its tangent-plane and sliding scales instead of branching: 0/0 and x/0
     // must still give what the branches gave.
     const Coulomb friction{0.3};
-    Contact<2> c{};
-    c.normal = Vec<2>{0.6, 0.8};
     NormalResponse n{};
     n.tangential_stiffness = 500.0;
     const double dt = 1e-6;
 
-    // A spring that lies along the new normal has nothing in the tangent plane: it is dropped.
-    Coulomb::History<2> along{Vec<2>(2.0 * c.normal)};
-    c.relative_velocity = Vec<2>{0.8, -0.6}; // tangential
-    auto r = friction.respond(c, along, n, 10.0, false, dt);
-    CHECK(r.force.allFinite());
-    CHECK(r.force.isApprox(-500.0 * dt * c.relative_velocity, 1e-12)); // the increment alone
-    CHECK_FALSE(r.sliding);
+    // 3D: a spring that lies along the new normal has nothing in the tangent plane: it is
+    // dropped. (A 2D spring is a number along the tangent: it cannot lie along the normal.)
+    Contact<3> c3{};
+    c3.normal = Vec<3>{0.6, 0.8, 0.0};
+    Coulomb::History<3> along{Vec<3>(2.0 * c3.normal)};
+    c3.relative_velocity = Vec<3>{0.8, -0.6, 0.0}; // tangential
+    auto r3 = friction.respond(c3, along, n, 10.0, false, dt);
+    CHECK(r3.force.allFinite());
+    CHECK(r3.force.isApprox(-500.0 * dt * c3.relative_velocity, 1e-12)); // the increment alone
+    CHECK_FALSE(r3.sliding);
 
+    Contact<2> c{};
+    c.normal = Vec<2>{0.6, 0.8};
     // No spring, no motion, no normal force (limit 0): no force, not sliding, not NaN.
     Coulomb::History<2> rest{};
     c.relative_velocity = Vec<2>::Zero();
-    r = friction.respond(c, rest, n, 0.0, false, dt);
+    auto r = friction.respond(c, rest, n, 0.0, false, dt);
     CHECK(r.force == Vec<2>::Zero());
-    CHECK(rest.spring == Vec<2>::Zero());
+    CHECK(rest.spring == 0.0);
     CHECK_FALSE(r.sliding);
 
     // Bonded (no limit) at rest and in motion: the spring is kept, whole.
@@ -201,7 +232,12 @@ TEST_CASE("friction: the degenerate cases give finite forces: a spring along the
     r = friction.respond(c, pushed, n, 0.0, false, dt);
     CHECK(r.sliding);
     CHECK(r.force == Vec<2>::Zero());
-    CHECK(pushed.spring == Vec<2>::Zero());
+    CHECK(pushed.spring == 0.0);
+
+    // A NaN velocity gives a NaN force, for the caller's finiteness check, not a silent 0.
+    c.relative_velocity = Vec<2>{std::nan(""), 0.0};
+    Coulomb::History<2> broken{};
+    CHECK_FALSE(friction.respond(c, broken, n, 10.0, false, dt).force.allFinite());
 }
 
 TEST_CASE("friction: bad parameters throw invalid_parameter") {

@@ -33,7 +33,7 @@ static_assert(std::is_empty_v<Linear::History<3>>);
 static_assert(sizeof(Linear::History<3>) == 1);
 static_assert(sizeof(Linear::History<2>) == 1);
 static_assert(sizeof(LinearFriction::History<3>) == sizeof(Vec<3>));
-static_assert(sizeof(LinearFriction::History<2>) == sizeof(Vec<2>));
+static_assert(sizeof(LinearFriction::History<2>) == sizeof(double)); // a 2D spring is a number
 static_assert(sizeof(HertzFriction::History<3>) == sizeof(double) + sizeof(Vec<3>));
 static_assert(sizeof(ContactLaw<HertzMindlin>::History<3>) == sizeof(double));
 static_assert(!LinearFriction::has_cohesion && LinearFriction::has_tangential);

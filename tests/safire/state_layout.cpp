@@ -1,4 +1,4 @@
-// A safire state file holds the contacts' histories as raw bytes: a wet file of another
+// A safire state file holds the contacts' histories as raw bytes: a file of another format or
 // history layout (an older safire's, before the table's bridges kept their look-up in the
 // history) must be refused with the remedy, never read as histories.
 
@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 TEST_CASE("a wet state file of another contact-history layout is refused, naming the fix") {
     // A bed of a model without a look-up (a smaller history) saved under the table law's name.
@@ -29,5 +30,25 @@ TEST_CASE("a wet state file of another contact-history layout is refused, naming
     safire::save_state(other, safire::law_name_of(table), file);
     CHECK_THROWS_WITH(safire::load_state(table, safire::law_name_of(table), file),
                       Catch::Contains("another version") && Catch::Contains("safire settle"));
+    std::filesystem::remove(file);
+}
+
+TEST_CASE("a state file of an older format is refused, naming the fix") {
+    const safire::Scene scene = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
+                                                   "examples/safire/scenes/short_wet.toml");
+    auto engine = safire::make_engine(scene);
+    const auto file = std::filesystem::temp_directory_path() / "safire_test_format.state";
+    std::visit([&](auto& e) { safire::save_state(e, safire::law_name_of(e), file); }, engine);
+    { // format 01: the same bytes but for the version digits
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(6);
+        f.write("01", 2);
+    }
+    std::visit(
+        [&](auto& e) {
+            CHECK_THROWS_WITH(safire::load_state(e, safire::law_name_of(e), file),
+                              Catch::Contains("format 01") && Catch::Contains("safire settle"));
+        },
+        engine);
     std::filesystem::remove(file);
 }

@@ -13,12 +13,12 @@ template <int Dim>
 concept SpatialDimension = (Dim == 2 || Dim == 3);
 
 template <int Dim>
-    requires SpatialDimension<Dim>
+requires SpatialDimension<Dim>
 using Vec = Eigen::Matrix<double, Dim, 1>;
 
 // Angular velocity and torque: a scalar in 2D, a vector in 3D.
 template <int Dim>
-    requires SpatialDimension<Dim>
+requires SpatialDimension<Dim>
 using Spin = std::conditional_t<Dim == 2, double, Eigen::Vector3d>;
 
 template <int Dim>
@@ -30,11 +30,25 @@ Spin<Dim> zero_spin() {
 }
 
 // w x r: the velocity of a point at arm r on a body spinning at w.
-inline Vec<2> cross(double w, const Vec<2>& r) { return Vec<2>{-w * r.y(), w * r.x()}; }
-inline Vec<3> cross(const Vec<3>& w, const Vec<3>& r) { return w.cross(r); }
+inline Vec<2> cross(double w, const Vec<2>& r) {
+    return Vec<2>{-w * r.y(), w * r.x()};
+}
+inline Vec<3> cross(const Vec<3>& w, const Vec<3>& r) {
+    return w.cross(r);
+}
+
+// The tangent of a 2D contact of unit normal n: n turned a quarter turn counterclockwise, so
+// that moment(n, t) = 1 and a spin w moves the contact point along t at w r.
+inline Vec<2> in_plane_tangent(const Vec<2>& n) {
+    return Vec<2>{-n.y(), n.x()};
+}
 
 // r x f: the torque of force f applied at arm r (a scalar in 2D).
-inline double moment(const Vec<2>& r, const Vec<2>& f) { return r.x() * f.y() - r.y() * f.x(); }
-inline Vec<3> moment(const Vec<3>& r, const Vec<3>& f) { return r.cross(f); }
+inline double moment(const Vec<2>& r, const Vec<2>& f) {
+    return r.x() * f.y() - r.y() * f.x();
+}
+inline Vec<3> moment(const Vec<3>& r, const Vec<3>& f) {
+    return r.cross(f);
+}
 
 } // namespace cohesive
