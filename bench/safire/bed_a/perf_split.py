@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Groups `perf report --no-children --sort symbol --stdio` self time into the parts of a safire
-fluidized-bed step: gas (SIMPLE, pressure solver, voidage and drag coupling), contacts
-(Engine::compute_forces and the contact law it inlines), neighbour search (Engine::rebuild, the
-cell grid), integration and force gathering (Engine::step), kernel, other.
+"""Groups `perf report --no-children --sort dso,symbol --stdio` self time into the parts of a
+safire fluidized-bed step: gas (SIMPLE, pressure solver, voidage and drag coupling), contacts
+(the engine's force loops and the contact law they inline), neighbour search (the rebuild, the
+cell grid), integration and force gathering (Engine::step), OpenMP's waiting threads (libgomp),
+kernel, other.
     perf report ... | perf_split.py
 """
 import re
@@ -12,11 +13,14 @@ PARTS = [  # matched against the symbol without its template arguments; first ma
     ("gas", re.compile(r"safire::gas::|Eigen::(Sparse|ConjugateGradient|internal::conservative_sparse|"
                        r"SimplicialLDLT|SimplicialCholesky|DiagonalPreconditioner|internal::sparse|"
                        r"internal::conjugate_gradient)")),
-    ("contacts", re.compile(r"Engine::compute_forces|cohesive::(Contact|Coulomb|LinearSpringDashpot|"
-                            r"ContactLaw|Interaction|detail::sin_cos)|sincos")),
-    ("neighbour search", re.compile(r"Engine::rebuild|CellGrid")),
+    ("contacts", re.compile(r"Engine::(compute_forces|pair_slot_force|wall_slot_force|"
+                            r"forces_and_liquid_bridges)|cohesive::(Contact|Coulomb|"
+                            r"LinearSpringDashpot|ContactLaw|Interaction|detail::sin_cos)|sincos")),
+    ("neighbour search", re.compile(r"Engine::(rebuild|pairs_within_cutoff|walls_within_cutoff)|"
+                                    r"CellGrid")),
     ("integration and force gathering", re.compile(r"Engine::step")),
-    ("kernel", re.compile(r"^\[k\]")),
+    ("OpenMP waiting (libgomp)", re.compile(r"^libgomp")),
+    ("kernel", re.compile(r"\[k\]")),
 ]
 
 
@@ -32,10 +36,11 @@ def main():
     shares = {name: 0.0 for name, _ in PARTS}
     shares["other"] = 0.0
     for line in sys.stdin:
-        m = re.match(r"\s*([0-9.]+)%\s+(\[.\].*)", line)
+        m = re.match(r"\s*([0-9.]+)%\s+(\S+)\s+(\[.\].*)", line)
         if not m:
             continue
-        share, symbol = float(m.group(1)), without_template_arguments(m.group(2))
+        share = float(m.group(1))
+        symbol = m.group(2) + " " + without_template_arguments(m.group(3))
         part = next((name for name, pattern in PARTS if pattern.search(symbol)), "other")
         shares[part] += share
     for name, share in shares.items():

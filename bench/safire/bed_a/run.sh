@@ -76,7 +76,7 @@ for stage in $stages; do
             "$safire" run "$perf_dir/scene.toml" --duration "${PERF_DURATION:-0.05}" \
             --threads "$threads" --json \
             > "$out/perf.json" 2> "$out/perf.err"
-        perf report -i "$perf_dir/perf.data" --no-children --sort symbol --stdio 2> /dev/null |
+        perf report -i "$perf_dir/perf.data" --no-children --sort dso,symbol --stdio 2> /dev/null |
             python3 "$root/bench/safire/bed_a/perf_split.py" > "$out/perf_split.txt" ;;
     nozzles)
         mkdir -p "$out/nozzles"
