@@ -113,7 +113,7 @@ void load_state(Engine& engine, const std::string& law_name, const std::filesyst
     if (std::memcmp(magic, detail::state_magic, sizeof magic) != 0)
         throw run_error(
             file.string() + ": a state file of format " + std::string(magic + name_length, 2) +
-            " (another version of safire); " + "this one reads format " +
+            " (another version of safire); this one reads format " +
             std::string(detail::state_magic + name_length, 2) + ": run `safire settle` again");
     detail::StateReader r(in, file.string());
     std::int32_t dimension = 0;
