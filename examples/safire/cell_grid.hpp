@@ -72,6 +72,9 @@ public:
     }
 
     int cells() const { return cells_; }
+    // The particles of the last fill() in increasing cell order and, within a cell, in
+    // increasing index order.
+    std::span<const std::uint32_t> members() const { return members_; }
 
 private:
     std::array<int, Dim> coordinates(const Vec& x) const {

@@ -7,7 +7,8 @@
 //   1. v += dt/2 a, w += dt/2 alpha; x += dt v  (a from contacts, gravity, external force);
 //   2. rebuild the neighbor lists when a particle moved more than half the skin since the last
 //      rebuild (cell lists; cutoff = contact + law reach + skin), carrying every contact's
-//      history over (both lists stay sorted by key, so the carry-over is one merge);
+//      history over (both lists stay sorted by key, so the carry-over is one merge); every
+//      EngineConfig::sort_every steps, renumber the particles along the cells first;
 //   3. every pair and wall contact computes its force into its own slot (in parallel);
 //   4. every particle gathers its slots in a fixed order, then v += dt/2 a, w += dt/2 alpha.
 // Nothing depends on the order threads finish in: a run is bit-identical for any thread count.
@@ -72,6 +73,13 @@ struct EngineConfig {
     // Beds of fewer particles run on one thread: a parallel region costs more than their work
     // (and far more on a loaded machine, where OpenMP's waiting threads spin).
     std::int64_t parallel_threshold = 4096;
+    // Every sort_every steps the particles are renumbered in the order of a grid of cells one
+    // interaction distance wide (as LAMMPS's atom_modify sort), with a rebuild of the lists, so
+    // that a pair's two particles lie near each other in memory however the bed has mixed
+    // (0 = never). The schedule and the grid do not depend on the skin, so neither does a run.
+    // Renumbering changes a particle's index, not its motion: ids() keeps the index it was
+    // added with.
+    int sort_every = 0;
 };
 
 // The box [lo, hi] with a wall on every face: x is the width, the last axis points up; the
@@ -124,6 +132,7 @@ public:
         f_.push_back(Vec::Zero());
         t_.push_back(cohesive::zero_spin<Dim>());
         external_.push_back(Vec::Zero());
+        id_.push_back(static_cast<std::uint32_t>(p));
         if constexpr (liquid)
             films_.resize(x_.size());
         lists_valid_ = false;
@@ -139,6 +148,8 @@ public:
     std::span<const Spin> spins() const { return w_; }
     std::span<const double> radii() const { return r_; }
     std::span<const double> masses() const { return m_; }
+    // Each particle's index when it was added (EngineConfig::sort_every renumbers them).
+    std::span<const std::uint32_t> ids() const { return id_; }
     // Contact forces on each particle at the end of the last step (N).
     std::span<const Vec> contact_forces() const { return f_; }
     // Added to each particle's force every step until overwritten (N): drag + pressure gradient.
@@ -287,7 +298,7 @@ public:
     // quantum), a solid law the temperature.
     template <class Archive>
     void save(Archive& a) const {
-        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
+        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, id_, pair_key_);
         const std::uint64_t layout = sizeof(History);
         a(layout);
         a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
@@ -300,7 +311,7 @@ public:
     }
     template <class Archive>
     void load(Archive& a) {
-        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, pair_key_);
+        a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, id_, pair_key_);
         std::uint64_t layout = 0;
         a(layout);
         if (layout != sizeof(History))
@@ -405,7 +416,7 @@ private:
             return;
         std::ostringstream m;
         m.precision(6);
-        m << "particle " << p << " at (";
+        m << "particle " << id_of(p) << " at (";
         for (int d = 0; d < Dim; ++d)
             m << (d ? ", " : "") << x[d];
         m << ") m with radius " << radius << " m lies outside the box ";
@@ -417,11 +428,15 @@ private:
         throw run_error(m.str());
     }
 
+    // A particle's number for messages: its index when added (one being added has none yet).
+    std::size_t id_of(std::size_t p) const { return p < id_.size() ? id_[p] : p; }
+
     [[noreturn]] void fail_non_finite(std::int64_t p) const {
         std::ostringstream m;
         m.precision(6);
-        m << "particle " << p << " has a non-finite position or velocity at step " << steps_
-          << " (t = " << time_ << " s): the step " << config_.step
+        m << "particle " << id_of(static_cast<std::size_t>(p))
+          << " has a non-finite position or velocity at step " << steps_ << " (t = " << time_
+          << " s): the step " << config_.step
           << " s is probably too long for the contact law, or a force input is NaN";
         throw run_error(m.str());
     }
@@ -449,7 +464,11 @@ private:
         histories.swap(merged);
     }
 
-    void rebuild();
+    // New lists (after renumbering the particles first, if asked).
+    void rebuild(bool renumber = false);
+    // Renumbers the particles in the order of cells of edge contact + reach (EngineConfig::
+    // sort_every), with their slots, histories and films.
+    void sort_along_cells();
     // Sorted keys of the pair and wall slots within the cutoff (contact + reach + skin) at x.
     std::vector<std::uint64_t> pairs_within_cutoff(std::span<const Vec> x) const;
     std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
@@ -534,6 +553,7 @@ private:
     std::vector<Vec> x_, v_, f_, external_, x_reference_;
     std::vector<Spin> w_, t_;
     std::vector<double> r_, m_, inverse_inertia_;
+    std::vector<std::uint32_t> id_;
 
     // contact slots, sorted by key = (i << 32) | j, and (particle << 32) | wall
     std::vector<std::uint64_t> pair_key_, wall_key_;
@@ -583,8 +603,9 @@ void Engine<Dim, Law>::step() {
     }
     time_ += dt;
     ++steps_;
-    if (4.0 * moved2 > config_.skin * config_.skin)
-        rebuild();
+    const bool renumber = config_.sort_every > 0 && steps_ % config_.sort_every == 0;
+    if (renumber || 4.0 * moved2 > config_.skin * config_.skin)
+        rebuild(renumber);
     compute_forces();
     std::int64_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (parallel())
@@ -668,7 +689,7 @@ std::vector<std::uint64_t> Engine<Dim, Law>::walls_within_cutoff(std::span<const
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::rebuild() {
+void Engine<Dim, Law>::rebuild(bool renumber) {
     // A particle that moved far enough to ask for new lists may have left the box (a wall
     // holds a particle only while it overlaps it): checked here, once per rebuild.
     for (std::size_t p = 0; p < size(); ++p) {
@@ -676,6 +697,8 @@ void Engine<Dim, Law>::rebuild() {
             fail_non_finite(static_cast<std::int64_t>(p));
         check_inside(p, x_[p], r_[p], Inside::centre);
     }
+    if (renumber)
+        sort_along_cells();
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
     merge(pairs_within_cutoff(x_), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
@@ -699,6 +722,64 @@ void Engine<Dim, Law>::rebuild() {
     lists_valid_ = true;
     rebuild_indices();
     resize_slots();
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::sort_along_cells() {
+    CellGrid<Dim> grid(config_.lo, config_.hi, 2.0 * largest_radius() + reach_);
+    grid.fill(x_);
+    const std::span<const std::uint32_t> order = grid.members(); // new index -> old
+    const std::size_t n = size();
+    std::vector<std::uint32_t> rank(n); // old index -> new
+    for (std::size_t q = 0; q < n; ++q)
+        rank[order[q]] = static_cast<std::uint32_t>(q);
+    const auto renumber = [&](auto& values) {
+        if (values.size() != n) // x_reference_ before the first rebuild
+            return;
+        std::remove_reference_t<decltype(values)> sorted(n);
+        for (std::size_t q = 0; q < n; ++q)
+            sorted[q] = values[order[q]];
+        values.swap(sorted);
+    };
+    renumber(x_), renumber(v_), renumber(w_), renumber(r_), renumber(m_);
+    renumber(inverse_inertia_), renumber(f_), renumber(t_), renumber(external_);
+    renumber(x_reference_), renumber(id_);
+
+    // A slot keeps its history under its new key; a pair whose order flips takes the mirror.
+    const auto resort = [](std::vector<std::uint64_t>& keys, std::vector<History>& histories) {
+        std::vector<std::uint32_t> by_key(keys.size());
+        for (std::uint32_t k = 0; k < by_key.size(); ++k)
+            by_key[k] = k;
+        std::sort(by_key.begin(), by_key.end(),
+                  [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+        std::vector<std::uint64_t> sorted_keys(keys.size());
+        std::vector<History> sorted_histories(keys.size());
+        for (std::size_t k = 0; k < by_key.size(); ++k) {
+            sorted_keys[k] = keys[by_key[k]];
+            sorted_histories[k] = histories[by_key[k]];
+        }
+        keys.swap(sorted_keys);
+        histories.swap(sorted_histories);
+    };
+    for (std::size_t k = 0; k < pair_key_.size(); ++k) {
+        const std::uint32_t a = rank[pair_i(k)], b = rank[pair_j(k)];
+        if (a < b) {
+            pair_key_[k] = key(a, b);
+        } else {
+            pair_key_[k] = key(b, a);
+            pair_history_[k] = cohesive::mirrored_history(pair_history_[k]);
+        }
+    }
+    resort(pair_key_, pair_history_);
+    for (std::size_t k = 0; k < wall_key_.size(); ++k)
+        wall_key_[k] = key(rank[wall_particle(k)], wall_index(k));
+    resort(wall_key_, wall_history_);
+    if constexpr (liquid) {
+        std::vector<Units> units(n);
+        for (std::size_t q = 0; q < n; ++q)
+            units[q] = films_.units(order[q]);
+        restore_films(units, films_.quantum());
+    }
 }
 
 template <int Dim, class Law>

@@ -35,6 +35,7 @@ EngineConfig<Dim> make_config(const Scene& s) {
     c.gravity = -s.gravity * cohesive::Vec<Dim>::Unit(Dim - 1);
     c.step = s.step;
     c.skin = s.skin_fraction * s.diameter;
+    c.sort_every = s.sort_every;
     return c;
 }
 

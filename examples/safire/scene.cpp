@@ -168,9 +168,11 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
     s.insertion_spacing = settle.number("spacing", 1.2, 1.0, 10.0, true, "x d_p");
     s.insertion_speed = settle.number("speed", 0.1, 0.0, inf, false, "m/s");
 
-    TableReader run(top_table(root, "run", file), "run", file, {"duration", "skin"});
+    TableReader run(top_table(root, "run", file), "run", file, {"duration", "skin", "sort_every"});
     s.duration = run.number("duration", 1.0, 0.0, inf, true, "s");
     s.skin_fraction = run.number("skin", s.dimension == 2 ? 0.5 : 0.3, 0.0, 10.0, true, "x d_p");
+    s.sort_every = static_cast<int>(
+        run.integer("sort_every", s.sort_every, 0, std::numeric_limits<std::int32_t>::max()));
 
     TableReader output(top_table(root, "output", file), "output", file,
                        {"directory", "vtk_every", "csv_every", "png_every", "checkpoint_every"});

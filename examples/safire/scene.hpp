@@ -94,6 +94,9 @@ struct Scene {
     // for bubbling beds (docs/performance.md, safire-gas, day 6); a Scene built in code
     // starts at 0.3 whatever its dimension.
     double skin_fraction = 0.3;
+    // Steps between renumberings of the particles along the cells (EngineConfig::sort_every;
+    // 0 = never), LAMMPS's default interval. Results depend on it at the rounding level only.
+    int sort_every = 1000;
 
     // [output]
     std::filesystem::path output_directory;

@@ -16,8 +16,9 @@
 namespace safire {
 
 namespace detail {
-// Format 02 records the contact-history size for every law (01: liquid laws only).
-constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '2'};
+// Format 03 adds each particle's id (EngineConfig::sort_every renumbers the particles); 02
+// recorded the contact-history size for every law (01: for liquid laws only).
+constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '3'};
 
 class StateWriter {
 public:

@@ -29,7 +29,7 @@ struct ReachOnly {
 };
 
 template <int Dim, class Law>
-void check_against_brute_force(const Law& law, std::uint64_t seed) {
+void check_against_brute_force(const Law& law, std::uint64_t seed, int sort_every = 0) {
     using Vec = cohesive::Vec<Dim>;
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -40,6 +40,7 @@ void check_against_brute_force(const Law& law, std::uint64_t seed) {
     config.walls = safire::box_walls<Dim>(config.lo, config.hi);
     config.step = 2e-5;
     config.skin = 2e-4;
+    config.sort_every = sort_every;
     safire::Engine<Dim, Law> engine(law, law, config);
     const int n = Dim == 2 ? 300 : 1200;
     double r_max = 0.0;
@@ -113,4 +114,11 @@ TEST_CASE("neighbor lists hold every pair within a bridge's reach, 2D and 3D") {
         check_against_brute_force<2>(law, seed);
         check_against_brute_force<3>(law, seed);
     }
+}
+
+TEST_CASE("neighbor lists stay complete when the particles are renumbered every few steps") {
+    const ReachingLaw law{cohesive::LinearSpringDashpot{800.0, 0.9}, cohesive::Coulomb{0.3},
+                          ReachOnly{}};
+    check_against_brute_force<2>(law, 6, 7);
+    check_against_brute_force<3>(law, 7, 7);
 }

@@ -11,6 +11,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include <omp.h>
 
@@ -32,6 +33,8 @@ restitution = 0.9
 friction = 0.3
 [settle]
 speed = 0.3
+[run]
+sort_every = 50 # renumbered on both sides of a checkpoint
 )";
 
 template <class E>
@@ -40,7 +43,17 @@ bool same_bits(const E& a, const E& b) {
         return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size_bytes()) == 0;
     };
     return same(a.positions(), b.positions()) && same(a.velocities(), b.velocities()) &&
-           same(a.spins(), b.spins()) && same(a.contact_forces(), b.contact_forces());
+           same(a.spins(), b.spins()) && same(a.contact_forces(), b.contact_forces()) &&
+           same(a.ids(), b.ids());
+}
+
+// A per-particle quantity indexed by the particles' ids (renumbering moves their indices).
+template <class E, class T>
+std::vector<T> by_id(const E& e, const std::vector<T>& by_index) {
+    std::vector<T> out(by_index.size());
+    for (std::size_t p = 0; p < by_index.size(); ++p)
+        out[e.ids()[p]] = by_index[p];
+    return out;
 }
 
 // The scene's engine loaded from a state file and stepped `steps` times.
@@ -119,6 +132,8 @@ friction = 0.3
 [settle]
 spacing = 1.05
 speed = 0.5
+[run]
+sort_every = 50
 )");
     const int threads = omp_get_max_threads();
     auto run_with = [&](int t) {
@@ -203,7 +218,7 @@ TEST_CASE(
     for (int s = 0; s < 500; ++s)
         run.step();
     REQUIRE(run.bridge_count() > 50);
-    const std::vector<double> necks_at_checkpoint = run.largest_neck_radius();
+    const std::vector<double> necks_at_checkpoint = by_id(run, run.largest_neck_radius());
     safire::save_state(run, safire::law_name_of(run), file);
     for (int s = 0; s < 500; ++s)
         run.step();
@@ -214,7 +229,7 @@ TEST_CASE(
     CHECK(restarted.bridge_count() == run.bridge_count());
     CHECK(restarted.largest_neck_radius() == run.largest_neck_radius());
     // Necks grew after the checkpoint, so the comparison covers growing necks.
-    const std::vector<double> necks = run.largest_neck_radius();
+    const std::vector<double> necks = by_id(run, run.largest_neck_radius());
     long grown = 0;
     for (std::size_t p = 0; p < necks.size(); ++p)
         grown += necks[p] > necks_at_checkpoint[p];

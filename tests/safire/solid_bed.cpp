@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -30,8 +31,9 @@ struct PairRecord {
 } // namespace
 
 TEST_CASE("necks grow only at contacts that touched, monotonically, as Kuczynski's law") {
-    const safire::Scene s = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
-                                               "examples/safire/scenes/short_solid.toml");
+    safire::Scene s = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
+                                         "examples/safire/scenes/short_solid.toml");
+    s.sort_every = 100; // the particles are renumbered 40 times: pairs are followed by their ids
     auto e = std::get<SolidEngine>(safire::make_engine(s));
     safire::insert_particles(e, s);
     while (e.time() < s.settle_duration)
@@ -69,7 +71,8 @@ TEST_CASE("necks grow only at contacts that touched, monotonically, as Kuczynski
         e.step();
         long necks = 0;
         for (std::size_t k = 0; k < e.pair_slots(); ++k) {
-            const std::uint64_t key = (std::uint64_t{e.pair_i(k)} << 32) | e.pair_j(k);
+            const std::uint32_t a = e.ids()[e.pair_i(k)], b = e.ids()[e.pair_j(k)];
+            const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
             PairRecord& r = pairs[key];
             // The gap the step's forces and necks saw: positions do not move after them.
             const auto& x = e.positions();

@@ -45,7 +45,7 @@ TEST_CASE("a wet state file of another contact-history layout is refused, naming
     check_refused(other, table);
 }
 
-TEST_CASE("a dry state file of another contact-history layout is refused too (format 02)") {
+TEST_CASE("a dry state file of another contact-history layout is refused too (since format 02)") {
     // Format 01 recorded the history size for liquid laws only: a dry linear bed (a 2D history
     // of one double) read as a Hertz one (two) would have been garbage.
     safire::Scene scene = short_wet();
@@ -74,15 +74,15 @@ TEST_CASE("a state file of an older format is refused, naming the fix") {
     auto engine = safire::make_engine(scene);
     const auto file = std::filesystem::temp_directory_path() / "safire_test_format.state";
     std::visit([&](auto& e) { safire::save_state(e, safire::law_name_of(e), file); }, engine);
-    { // format 01: the same bytes but for the version digits
+    { // format 02: the same bytes but for the version digits
         std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
         f.seekp(6);
-        f.write("01", 2);
+        f.write("02", 2);
     }
     std::visit(
         [&](auto& e) {
             CHECK_THROWS_WITH(safire::load_state(e, safire::law_name_of(e), file),
-                              Catch::Contains("format 01") && Catch::Contains("safire settle"));
+                              Catch::Contains("format 02") && Catch::Contains("safire settle"));
         },
         engine);
     std::filesystem::remove(file);

@@ -31,11 +31,13 @@ safire::Scene short_wet() {
                               "examples/safire/scenes/short_wet.toml");
 }
 
-// The scene's engine with every loop parallel (a bed this small would otherwise run serially).
+// The scene's engine with every loop parallel (a bed this small would otherwise run serially),
+// renumbering its particles every 50 steps: the bridges and films move with them.
 WetEngine parallel_engine(const safire::Scene& s) {
     const auto laws = std::get<safire::LawPair<Law>>(safire::make_laws(s));
     auto config = safire::make_config<2>(s);
     config.parallel_threshold = 0;
+    config.sort_every = 50;
     return WetEngine(laws.particle, laws.wall, config);
 }
 
@@ -68,11 +70,20 @@ WetEngine wetted_bed(const safire::Scene& s, Units& given) {
     return e;
 }
 
+// Live bridges per particle, by the particles' ids (renumbering moves their indices).
+std::vector<int> bridges_by_id(const WetEngine& e) {
+    const std::vector<int> by_index = e.bridges_per_particle();
+    std::vector<int> by_id(by_index.size());
+    for (std::size_t p = 0; p < by_index.size(); ++p)
+        by_id[e.ids()[p]] = by_index[p];
+    return by_id;
+}
+
 StirredRun stirred_run(WetEngine e, Units given, int threads) {
     omp_set_num_threads(threads);
     StirredRun out;
     std::mt19937_64 rng(7);
-    std::vector<int> before = e.bridges_per_particle();
+    std::vector<int> before = bridges_by_id(e);
     const int steps = 1200;
     for (int step = 0; step < steps; ++step) {
         if (step % 200 == 0) // stir: new random velocities of up to 0.3 m/s per axis
@@ -80,7 +91,7 @@ StirredRun stirred_run(WetEngine e, Units given, int threads) {
                 e.set_velocity(
                     p, {0.3 * safire::symmetric_unit(rng), 0.3 * safire::symmetric_unit(rng)});
         e.step();
-        const std::vector<int> now = e.bridges_per_particle();
+        const std::vector<int> now = bridges_by_id(e);
         for (std::size_t p = 0; p < now.size(); ++p)
             out.events += std::abs(now[p] - before[p]);
         before = now;
