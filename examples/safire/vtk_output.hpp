@@ -1,7 +1,8 @@
 #pragma once
 // Particles as a legacy VTK file (binary POLYDATA, opens in ParaView): positions (z = 0 in
-// 2D), radius, velocity, coordination number and, for a law with bridges, the bridge count per
-// particle (wall bridges included) and, for sintering, the largest neck radius (m).
+// 2D), id (the engine renumbers its particles: the id follows one from file to file), radius,
+// velocity, coordination number and, for a law with bridges, the bridge count per particle
+// (wall bridges included) and, for sintering, the largest neck radius (m).
 
 #include "engine.hpp"
 
@@ -53,7 +54,10 @@ void write_vtk(const E& engine, const std::filesystem::path& file) {
         put_big_endian(out, std::int32_t{1});
         put_big_endian(out, static_cast<std::int32_t>(p));
     }
-    out << "\nPOINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
+    out << "\nPOINT_DATA " << n << "\nSCALARS id int 1\nLOOKUP_TABLE default\n";
+    for (const std::uint32_t id : engine.ids())
+        put_big_endian(out, static_cast<std::int32_t>(id));
+    out << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
     for (std::size_t p = 0; p < n; ++p)
         put_big_endian(out, r[p]);
     out << "\nVECTORS velocity double\n";
