@@ -61,6 +61,9 @@ struct CohesionResponse {
     double stored_energy = 0.0;     // (J)
     double dissipated_energy = 0.0; // (J)
     bool bonded = false;
+    // A bond's tangential spring while the surfaces are apart (N/m): the contact's own spring
+    // ends with the overlap, the bond's carries the shear on.
+    double shear_stiffness = 0.0;
 };
 
 } // namespace cohesive

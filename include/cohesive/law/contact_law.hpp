@@ -230,13 +230,19 @@ private:
                         const CohesionResponse& pull, bool touching, double dt) const {
         if constexpr (has_tangential) {
             auto& ht = std::get<tangential_index>(h.parts);
-            if (touching || pull.bonded) {
+            if (touching) {
                 double reference = n.elastic + n.dissipative;
                 if constexpr (has_cohesion) // a dry law has no pull: no "+ 0.0" in its kernel
                     reference += pull.elastic_pull;
                 return std::get<tangential_index>(parts_).respond(c, ht, n, reference, pull.bonded,
                                                                   dt);
             }
+            if constexpr (has_cohesion)
+                if (pull.bonded) { // apart, held by a bond: the bond's spring, undamped
+                    NormalResponse bond;
+                    bond.tangential_stiffness = pull.shear_stiffness;
+                    return std::get<tangential_index>(parts_).respond(c, ht, bond, 0.0, true, dt);
+                }
             ht = {};
         }
         return TangentialResponse<Dim>{};
@@ -267,6 +273,7 @@ private:
                     sum.stored_energy += r.stored_energy;
                     sum.dissipated_energy += r.dissipated_energy;
                     sum.bonded = sum.bonded || r.bonded;
+                    sum.shear_stiffness += r.shear_stiffness;
                 }
             }(),
             ...);

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -315,4 +316,81 @@ TEST_CASE("A sintered sphere pulled off a wall lets go at sigma_n A", "[solid][b
     CHECK(load_at_break == Approx(strength_at_break).epsilon(0.01));
     // Until then the sphere hung on the bond's spring: the gap is its stretch sigma_n A / k_b.
     CHECK(c.gap == Approx(strength_at_break / 800.0).epsilon(0.02));
+}
+
+namespace {
+double squared_spin(double w) {
+    return w * w;
+}
+double squared_spin(const Vec<3>& w) {
+    return w.squaredNorm();
+}
+
+// Two iron spheres bonded by a second at 1273 K, then left to rattle across gap 0 (e = 1, no
+// friction losses while bonded, the bond never overloaded): velocity Verlet with rotation, as
+// a DEM code steps them. Returns the largest |E / E0 - 1| over the run, E = kinetic + stored.
+template <int Dim>
+double bonded_rattle_energy_error(const Vec<Dim>& relative_velocity, const Spin<Dim>& spin_j) {
+    using Law = ContactLaw<LinearSpringDashpot, Coulomb, Bridge>;
+    SolidBridgeParameters p = parameters();
+    p.normal_strength = 4e6; // Table 3.8
+    p.shear_strength = 1.6e7;
+    const Law law{LinearSpringDashpot{800.0, 1.0}, Coulomb{0.3}, Bridge{SurfaceDiffusion{}, p}};
+    const double m = sphere_mass(radius, 7800.0), inertia = sphere_inertia(radius, m);
+    Vec<Dim> x[2] = {Vec<Dim>::Zero(), Vec<Dim>::Unit(0) * (2 * radius - 1e-9)};
+    Vec<Dim> v[2] = {Vec<Dim>::Zero(), relative_velocity};
+    Spin<Dim> w[2] = {zero_spin<Dim>(), spin_j};
+    typename Law::template History<Dim> h;
+    const auto contact = [&] {
+        return sphere_sphere<Dim>(x[0], x[1], v[0], v[1], w[0], w[1], radius, radius, m, m);
+    };
+    const Interaction<Dim> rest = law.interact(contact(), h, 1e-6);
+    law.update(contact(), h, law.template part<2>().step(1.0, 1273.0), rest);
+    REQUIRE(std::get<2>(h.parts).bonded());
+
+    const double dt = 1e-7;
+    const SinteringStep cold{dt, 0.0, 0.0}; // no growth: the bond stays as it is
+    Interaction<Dim> f = law.interact(contact(), h, dt);
+    law.update(contact(), h, cold, f);
+    const auto energy = [&] {
+        double e = f.stored_energy;
+        for (int i = 0; i < 2; ++i)
+            e += 0.5 * m * v[i].squaredNorm() + 0.5 * inertia * squared_spin(w[i]);
+        return e;
+    };
+    const double e0 = energy();
+    double worst = 0.0;
+    const auto kick = [&] {
+        v[0] += 0.5 * dt / m * f.force;
+        v[1] -= 0.5 * dt / m * f.force;
+        w[0] += 0.5 * dt / inertia * f.torque_i;
+        w[1] += 0.5 * dt / inertia * f.torque_j;
+    };
+    long apart = 0;
+    for (int s = 0; s < 200000; ++s) { // 0.02 s: ~700 rattles
+        kick();
+        for (int i = 0; i < 2; ++i)
+            x[i] += dt * v[i];
+        f = law.interact(contact(), h, dt);
+        law.update(contact(), h, cold, f);
+        kick();
+        REQUIRE(std::get<2>(h.parts).bonded());
+        apart += !f.touching;
+        worst = std::max(worst, std::abs(energy() / e0 - 1.0));
+    }
+    CHECK(apart > 50000); // in tension for a good part of the run
+    return worst;
+}
+} // namespace
+
+TEST_CASE("A bonded pair rattling across gap 0 keeps its energy, also sheared and spun",
+          "[solid][bond][law][energy]") {
+    // The shear a bond carries in tension is a spring too (k_b). Held at a constant force
+    // instead, it did work on the pair whenever the surfaces slid apart: 5e6 times the pair's
+    // energy after 0.02 s of the 2D case below, until the bond broke.
+    CHECK(bonded_rattle_energy_error<2>(Vec<2>{5e-4, 0.0}, 0.0) < 1e-3);
+    CHECK(bonded_rattle_energy_error<2>(Vec<2>{5e-4, 5e-4}, 0.0) < 1e-3);
+    CHECK(bonded_rattle_energy_error<2>(Vec<2>{3e-3, 2e-3}, 100.0) < 1e-3);
+    CHECK(bonded_rattle_energy_error<3>(Vec<3>{5e-4, 5e-4, -3e-4}, Spin<3>{0.0, 0.0, 50.0}) < 1e-3);
+    CHECK(bonded_rattle_energy_error<3>(Vec<3>{3e-3, 0.0, 2e-3}, Spin<3>{80.0, -30.0, 0.0}) < 1e-3);
 }

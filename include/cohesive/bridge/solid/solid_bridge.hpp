@@ -22,8 +22,10 @@
 //    pulls the surfaces back (the thesis' assumption 1: the bond's spring is the contact's);
 //    tangentially CohesionResponse::bonded keeps the law's tangential spring engaged with no
 //    Coulomb limit (the thesis' "infinite friction", assumption 8). While the surfaces are
-//    apart the core gives that spring no stiffness: a bond in tension holds its shear force
-//    but does not stiffen in shear.
+//    apart the bond's own spring carries the shear, also of stiffness k_b
+//    (CohesionResponse::shear_stiffness), undamped. (A spring frozen at its force while apart,
+//    as this part first had it, did work on every pair that slid or rolled in tension: a
+//    bonded pair rattling across gap 0 at 0.5 mm/s gained 5e6 times its energy in 0.02 s.)
 //  - breaks, all n necks at once (assumption 7), when the step's tensile load exceeds
 //    sigma_n A or its tangential load exceeds sigma_t A + mu F_n (Eqs. 3.27-3.28; the printed
 //    Eq. 3.28 repeats 3.27, it is meant for the tangential direction with sigma_t), with
@@ -124,6 +126,7 @@ public:
         if (!h.bonded())
             return r;
         r.bonded = true;
+        r.shear_stiffness = p_.tensile_stiffness;
         if (c.gap > 0.0) {
             r.elastic_pull = p_.tensile_stiffness * c.gap;
             r.stored_energy = 0.5 * r.elastic_pull * c.gap;
