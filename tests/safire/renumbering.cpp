@@ -6,6 +6,7 @@
 #include "bed.hpp"
 #include "engine_variant.hpp"
 #include "scene.hpp"
+#include "thesis_beads.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -59,30 +60,12 @@ bool ids_are_a_permutation(const E& e) {
     return true;
 }
 
-const char* frictional_3d_bed = R"(
-[bed]
-dimension = 3
-width = 0.008
-depth = 0.008
-height = 0.02
-[particles]
-count = 300
-diameter = 1.0e-3
-density = 2650.0
-[contact]
-stiffness = 800.0
-restitution = 0.9
-friction = 0.3
-[settle]
-speed = 0.3
-)";
-
 } // namespace
 
 TEST_CASE("a bed renumbered every few steps moves as the bed that never is, to rounding") {
     // 3D, with friction: a pair whose order flips must take its tangential spring's mirror (a
     // renumbering that kept the spring as it was moved particles by ~1e-4 m here).
-    const safire::Scene scene = safire::parse_scene(frictional_3d_bed);
+    const safire::Scene scene = safire::parse_scene(safire_test::small_3d_bed());
     using E = safire::Engine<3, safire::DryLinearLaw>;
     const E plain = run<E>(scene, 0, 600);
     const E sorted = run<E>(scene, 7, 600);
@@ -129,7 +112,7 @@ TEST_CASE("a wet bed renumbered every few steps keeps its bridges and its liquid
 }
 
 TEST_CASE("a renumbered particle is named by its id") {
-    const safire::Scene scene = safire::parse_scene(frictional_3d_bed);
+    const safire::Scene scene = safire::parse_scene(safire_test::small_3d_bed());
     using E = safire::Engine<3, safire::DryLinearLaw>;
     E e = run<E>(scene, 7, 50);
     REQUIRE(renumbered(e));

@@ -6,36 +6,21 @@
 #include "engine_variant.hpp"
 #include "scene.hpp"
 #include "state_io.hpp"
+#include "thesis_beads.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstring>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <omp.h>
 
 namespace {
 
-const char* small_bed = R"(
-[bed]
-dimension = 3
-width = 0.008
-depth = 0.008
-height = 0.02
-[particles]
-count = 300
-diameter = 1.0e-3
-density = 2650.0
-[contact]
-stiffness = 800.0
-restitution = 0.9
-friction = 0.3
-[settle]
-speed = 0.3
-[run]
-sort_every = 50 # renumbered on both sides of a checkpoint
-)";
+// Renumbered on both sides of a checkpoint.
+const std::string small_bed = safire_test::small_3d_bed() + "[run]\nsort_every = 50\n";
 
 template <class E>
 bool same_bits(const E& a, const E& b) {
@@ -115,26 +100,10 @@ TEST_CASE("a state saved before the first step restarts as the uninterrupted run
 
 TEST_CASE("one and two threads give bit-identical runs") {
     // Enough particles and contacts for the loops to run in parallel.
-    const safire::Scene scene = safire::parse_scene(R"(
-[bed]
-dimension = 3
-width = 0.02
-depth = 0.02
-height = 0.03
-[particles]
-count = 4500
-diameter = 1.0e-3
-density = 2650.0
-[contact]
-stiffness = 800.0
-restitution = 0.9
-friction = 0.3
-[settle]
-spacing = 1.05
-speed = 0.5
-[run]
-sort_every = 50
-)");
+    const safire::Scene scene =
+        safire::parse_scene("[bed]\ndimension = 3\nwidth = 0.02\ndepth = 0.02\nheight = 0.03\n" +
+                            safire_test::thesis_particles(4500) +
+                            "[settle]\nspacing = 1.05\nspeed = 0.5\n[run]\nsort_every = 50\n");
     const int threads = omp_get_max_threads();
     auto run_with = [&](int t) {
         omp_set_num_threads(t);

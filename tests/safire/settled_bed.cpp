@@ -10,6 +10,7 @@
 
 #include "bed.hpp"
 #include "engine_variant.hpp"
+#include "thesis_beads.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -116,16 +117,7 @@ void settle_and_measure(const safire::Scene& scene, double fraction_lo, double f
 }
 
 std::string thesis_particles(int count) {
-    return "[particles]\ncount = " + std::to_string(count) + R"(
-diameter = 1.0e-3
-density = 2650.0
-[contact]
-stiffness = 800.0
-restitution = 0.9
-friction = 0.3
-[settle]
-duration = 0.2
-)";
+    return safire_test::thesis_particles(count) + "[settle]\nduration = 0.2\n";
 }
 
 } // namespace
