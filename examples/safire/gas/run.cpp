@@ -58,23 +58,23 @@ std::string run_bed(const std::vector<std::string>& args) {
                 series.emplace(scene, engine);
             const auto wall0 = std::chrono::steady_clock::now();
             Progress progress("run", 0.0, duration, 0);
+            // The gas maps and snapshots after the first gas step, then every vtk_every and
+            // png_every s of simulated time, numbered in order.
             int vtk = 0, png = 0;
-            double next_vtk = 0.0, next_png = 0.0;
+            long next_vtk = 0, next_png = 0;
             while (engine.time() < duration - 0.5 * engine.time_step()) {
                 bed.step();
                 if (series)
                     series->after_step(engine);
                 progress.update(engine.time(), engine.steps());
-                if (scene.vtk_every > 0.0 && engine.time() >= next_vtk) {
+                const double t = detail::output_time(engine);
+                if (detail::due(t, scene.vtk_every, next_vtk))
                     gas::write_gas_vtk(out / numbered("gas", vtk++, "vtk"), bed.coupling());
-                    next_vtk += scene.vtk_every;
-                }
-                if (scene.png_every > 0.0 && engine.time() >= next_png) {
+                if (detail::due(t, scene.png_every, next_png)) {
                     write_png(engine, out / numbered("bed", png, "png"));
                     gas::write_cell_png(out / numbered("voidage", png++, "png"),
                                         bed.coupling().voidage(), g.cells, scene.dimension, 0.3,
                                         1.0);
-                    next_png += scene.png_every;
                 }
             }
             progress.finish(engine.time(), engine.steps());
