@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace safire {
@@ -20,11 +22,18 @@ public:
     using Vec = cohesive::Vec<Dim>;
 
     // Cells of edge >= min_edge covering [lo, hi]; positions outside are clamped to the border.
+    // An edge of 0 (no particles) or one too small for an int count of cells is refused.
     CellGrid(const Vec& lo, const Vec& hi, double min_edge) : lo_(lo) {
         cells_ = 1;
         for (int d = 0; d < Dim; ++d) {
             const double length = hi[d] - lo[d];
-            count_[d] = std::max(1, static_cast<int>(std::floor(length / min_edge)));
+            const double count = std::floor(length / min_edge);
+            if (!(min_edge > 0.0) || !(count * cells_ < 2e9)) {
+                std::ostringstream message;
+                message << "cell grid: a cell edge of " << min_edge << " m is too small";
+                throw std::invalid_argument(message.str());
+            }
+            count_[d] = std::max(1, static_cast<int>(count));
             inverse_edge_[d] = count_[d] / length;
             cells_ *= count_[d];
         }

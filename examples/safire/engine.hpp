@@ -726,6 +726,8 @@ void Engine<Dim, Law>::rebuild(bool renumber) {
 
 template <int Dim, class Law>
 void Engine<Dim, Law>::sort_along_cells() {
+    if (x_.empty()) // no particles, no cell edge
+        return;
     CellGrid<Dim> grid(config_.lo, config_.hi, 2.0 * largest_radius() + reach_);
     grid.fill(x_);
     const std::span<const std::uint32_t> order = grid.members(); // new index -> old

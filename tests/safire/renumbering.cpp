@@ -4,6 +4,7 @@
 // same contacts, bridges and liquid; and messages name a particle by its id.
 
 #include "bed.hpp"
+#include "by_id.hpp"
 #include "engine_variant.hpp"
 #include "scene.hpp"
 #include "thesis_beads.hpp"
@@ -102,12 +103,13 @@ TEST_CASE("a wet bed renumbered every few steps keeps its bridges and its liquid
     CHECK(sorted.liquid_units() == plain.liquid_units());
     CHECK(sorted.films().assigned_units() == plain.films().assigned_units());
     // Each particle's film, matched by id.
-    std::vector<cohesive::LiquidFilms::Units> film_plain(plain.size()), film_sorted(plain.size());
-    for (std::size_t p = 0; p < plain.size(); ++p) {
-        film_plain[plain.ids()[p]] = plain.films().units(p);
-        film_sorted[sorted.ids()[p]] = sorted.films().units(p);
-    }
-    CHECK(film_sorted == film_plain);
+    const auto films_by_id = [](const E& e) {
+        std::vector<cohesive::LiquidFilms::Units> by_index(e.size());
+        for (std::size_t p = 0; p < e.size(); ++p)
+            by_index[p] = e.films().units(p);
+        return safire_test::by_id(e, by_index);
+    };
+    CHECK(films_by_id(sorted) == films_by_id(plain));
     CHECK(largest_displacement(plain, sorted) < 1e-12);
 }
 
@@ -122,4 +124,15 @@ TEST_CASE("a renumbered particle is named by its id") {
     e.external_forces()[q] = cohesive::Vec<3>::Constant(std::numeric_limits<double>::quiet_NaN());
     CHECK_THROWS_WITH(
         e.step(), Catch::Contains("particle " + std::to_string(e.ids()[q]) + " has a non-finite"));
+}
+
+TEST_CASE("an engine without particles steps through its renumbering") {
+    // No particles: no cell edge to sort along (the cell grid refuses an edge of 0).
+    safire::Scene scene = safire::parse_scene(safire_test::small_3d_bed());
+    scene.sort_every = 3;
+    auto e = std::get<safire::Engine<3, safire::DryLinearLaw>>(safire::make_engine(scene));
+    for (int s = 0; s < 10; ++s)
+        e.step();
+    CHECK(e.steps() == 10);
+    CHECK(e.size() == 0);
 }
