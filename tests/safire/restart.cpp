@@ -3,6 +3,7 @@
 // state); and the result does not depend on the number of threads.
 
 #include "bed.hpp"
+#include "by_id.hpp"
 #include "engine_variant.hpp"
 #include "scene.hpp"
 #include "state_io.hpp"
@@ -30,15 +31,6 @@ bool same_bits(const E& a, const E& b) {
     return same(a.positions(), b.positions()) && same(a.velocities(), b.velocities()) &&
            same(a.spins(), b.spins()) && same(a.contact_forces(), b.contact_forces()) &&
            same(a.ids(), b.ids());
-}
-
-// A per-particle quantity indexed by the particles' ids (renumbering moves their indices).
-template <class E, class T>
-std::vector<T> by_id(const E& e, const std::vector<T>& by_index) {
-    std::vector<T> out(by_index.size());
-    for (std::size_t p = 0; p < by_index.size(); ++p)
-        out[e.ids()[p]] = by_index[p];
-    return out;
 }
 
 // The scene's engine loaded from a state file and stepped `steps` times.
@@ -187,7 +179,8 @@ TEST_CASE(
     for (int s = 0; s < 500; ++s)
         run.step();
     REQUIRE(run.bridge_count() > 50);
-    const std::vector<double> necks_at_checkpoint = by_id(run, run.largest_neck_radius());
+    const std::vector<double> necks_at_checkpoint =
+        safire_test::by_id(run, run.largest_neck_radius());
     safire::save_state(run, safire::law_name_of(run), file);
     for (int s = 0; s < 500; ++s)
         run.step();
@@ -198,7 +191,7 @@ TEST_CASE(
     CHECK(restarted.bridge_count() == run.bridge_count());
     CHECK(restarted.largest_neck_radius() == run.largest_neck_radius());
     // Necks grew after the checkpoint, so the comparison covers growing necks.
-    const std::vector<double> necks = by_id(run, run.largest_neck_radius());
+    const std::vector<double> necks = safire_test::by_id(run, run.largest_neck_radius());
     long grown = 0;
     for (std::size_t p = 0; p < necks.size(); ++p)
         grown += necks[p] > necks_at_checkpoint[p];

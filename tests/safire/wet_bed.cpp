@@ -5,6 +5,7 @@
 // holds at a gap below its rupture gap, and the run is bit-identical on 1 and 2 threads.
 
 #include "bed.hpp"
+#include "by_id.hpp"
 #include "engine_variant.hpp"
 #include "scene.hpp"
 
@@ -72,11 +73,7 @@ WetEngine wetted_bed(const safire::Scene& s, Units& given) {
 
 // Live bridges per particle, by the particles' ids (renumbering moves their indices).
 std::vector<int> bridges_by_id(const WetEngine& e) {
-    const std::vector<int> by_index = e.bridges_per_particle();
-    std::vector<int> by_id(by_index.size());
-    for (std::size_t p = 0; p < by_index.size(); ++p)
-        by_id[e.ids()[p]] = by_index[p];
-    return by_id;
+    return safire_test::by_id(e, e.bridges_per_particle());
 }
 
 StirredRun stirred_run(WetEngine e, Units given, int threads) {
