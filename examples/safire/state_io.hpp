@@ -74,12 +74,10 @@ private:
     std::ifstream& in_;
     std::string file_;
 };
-} // namespace detail
 
-// Writes the engine's state with its dimension and law name, atomically.
-template <class Engine>
-void save_state(const Engine& engine, const std::string& law_name,
-                const std::filesystem::path& file) {
+// Writes a state file atomically: the 8-byte magic, then write(StateWriter&).
+template <class Write>
+void write_state_file(const std::filesystem::path& file, const char (&magic)[8], Write&& write) {
     if (file.has_parent_path())
         std::filesystem::create_directories(file.parent_path());
     const std::filesystem::path temporary = file.string() + ".tmp";
@@ -87,12 +85,9 @@ void save_state(const Engine& engine, const std::string& law_name,
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out)
             throw run_error("cannot write '" + temporary.string() + "'");
-        out.write(detail::state_magic, sizeof detail::state_magic);
-        detail::StateWriter w(out);
-        const std::int32_t dimension = Engine::dimension;
-        std::vector<char> law(law_name.begin(), law_name.end());
-        w(dimension, law);
-        engine.save(w);
+        out.write(magic, sizeof magic);
+        StateWriter w(out);
+        write(w);
         out.flush();
         if (!out)
             throw run_error("writing '" + temporary.string() + "' failed");
@@ -100,32 +95,58 @@ void save_state(const Engine& engine, const std::string& law_name,
     std::filesystem::rename(temporary, file);
 }
 
+// Reads a state file written with this magic (its last two characters are the format) by
+// read(StateReader&); `kind` names the file in the errors, `remedy` ends the one for a file of
+// another format.
+template <class Read>
+void read_state_file(const std::filesystem::path& file, const char (&magic)[8], const char* kind,
+                     const char* remedy, Read&& read) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw run_error("cannot read " + std::string(kind) + " '" + file.string() + "'");
+    char found[sizeof magic] = {};
+    in.read(found, sizeof found);
+    constexpr std::size_t name_length = sizeof magic - 2; // the name, then "NN"
+    if (!in || std::memcmp(found, magic, name_length) != 0)
+        throw run_error(file.string() + ": not a " + kind);
+    if (std::memcmp(found, magic, sizeof magic) != 0)
+        throw run_error(file.string() + ": a " + kind + " of format " +
+                        std::string(found + name_length, 2) +
+                        " (another version of safire); this one reads format " +
+                        std::string(magic + name_length, 2) + ": " + remedy);
+    StateReader r(in, file.string());
+    read(r);
+}
+} // namespace detail
+
+// Writes the engine's state with its dimension and law name, atomically.
+template <class Engine>
+void save_state(const Engine& engine, const std::string& law_name,
+                const std::filesystem::path& file) {
+    detail::write_state_file(file, detail::state_magic, [&](detail::StateWriter& w) {
+        const std::int32_t dimension = Engine::dimension;
+        std::vector<char> law(law_name.begin(), law_name.end());
+        w(dimension, law);
+        engine.save(w);
+    });
+}
+
 // Reads a state written by save_state into engine; the dimension and law must match.
 template <class Engine>
 void load_state(Engine& engine, const std::string& law_name, const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw run_error("cannot read state file '" + file.string() + "'");
-    char magic[sizeof detail::state_magic] = {};
-    in.read(magic, sizeof magic);
-    constexpr std::size_t name_length = sizeof detail::state_magic - 2; // "SAFIRE", then "NN"
-    if (!in || std::memcmp(magic, detail::state_magic, name_length) != 0)
-        throw run_error(file.string() + ": not a safire state file");
-    if (std::memcmp(magic, detail::state_magic, sizeof magic) != 0)
-        throw run_error(
-            file.string() + ": a state file of format " + std::string(magic + name_length, 2) +
-            " (another version of safire); this one reads format " +
-            std::string(detail::state_magic + name_length, 2) + ": run `safire settle` again");
-    detail::StateReader r(in, file.string());
-    std::int32_t dimension = 0;
-    std::vector<char> law;
-    r(dimension, law);
-    const std::string stored(law.begin(), law.end());
-    if (dimension != Engine::dimension || stored != law_name)
-        throw run_error(file.string() + ": holds a " + std::to_string(dimension) +
-                        "D bed of law '" + stored + "', the scene asks for " +
-                        std::to_string(Engine::dimension) + "D and '" + law_name + "'");
-    engine.load(r);
+    const auto read = [&](detail::StateReader& r) {
+        std::int32_t dimension = 0;
+        std::vector<char> law;
+        r(dimension, law);
+        const std::string stored(law.begin(), law.end());
+        if (dimension != Engine::dimension || stored != law_name)
+            throw run_error(file.string() + ": holds a " + std::to_string(dimension) +
+                            "D bed of law '" + stored + "', the scene asks for " +
+                            std::to_string(Engine::dimension) + "D and '" + law_name + "'");
+        engine.load(r);
+    };
+    detail::read_state_file(file, detail::state_magic, "safire state file",
+                            "run `safire settle` again", read);
 }
 
 } // namespace safire
