@@ -14,11 +14,20 @@ cohesive_add_cli_test(NAME safire_missing_scene_is_an_error EXIT 2
 cohesive_add_cli_test(NAME safire_unknown_subcommand_is_an_error EXIT 2
                       COMMAND $<TARGET_FILE:safire> fluidise ${_scenes}/default.toml)
 
-add_test(NAME safire_dem_restart_continues_bit_for_bit
-         COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire> -DSCENE=${_scenes}/short_wet.toml
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_test -P
-                 ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.cmake)
-set_tests_properties(safire_dem_restart_continues_bit_for_bit PROPERTIES LABELS "cli")
+# A restarted run continues bit for bit: `dem`, and `run` with its gas beside the particles.
+foreach(command dem run)
+    set(_gas "")
+    if(command STREQUAL "run")
+        string(CONCAT _gas "-DGAS=[gas]\ncells = [5, 11]\ninlet = \"distributor\"\n"
+                      "superficial_velocity = 1.2\nstep_ratio = 10\ncoupling = \"lagged\"\n")
+    endif()
+    add_test(NAME safire_${command}_restart_continues_bit_for_bit
+             COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire>
+                     -DSCENE=${_scenes}/short_wet.toml -DSUBCOMMAND=${command} "${_gas}"
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/restart_test_${command} -P
+                     ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.cmake)
+    set_tests_properties(safire_${command}_restart_continues_bit_for_bit PROPERTIES LABELS "cli")
+endforeach()
 
 add_test(NAME safire_umf_reports_u_mf_and_the_liquid_conserved
          COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire> -DSCENE=${_scenes}/short_wet.toml

@@ -114,6 +114,10 @@ struct Scene {
     // The settled bed saved by `safire settle`, that later runs start from.
     std::filesystem::path bed_file() const { return output_directory / "settled.bed"; }
     std::filesystem::path checkpoint_file() const { return output_directory / "checkpoint.state"; }
+    // `safire run` writes its gas beside checkpoint_file() (gas/gas_state.hpp).
+    std::filesystem::path gas_checkpoint_file() const {
+        return output_directory / "gas_checkpoint.state";
+    }
     double particle_radius() const { return 0.5 * diameter; }
     double particle_mass() const;
 };

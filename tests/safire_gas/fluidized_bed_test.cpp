@@ -5,12 +5,14 @@
 #include "small_bed.hpp"
 
 #include <gas/fluidized_bed.hpp>
+#include <gas/gas_state.hpp>
 
 #include <cohesive/fluidization/ergun.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -152,4 +154,54 @@ TEST_CASE("lagged coupling: an error on the particles' thread reaches the caller
             CHECK_THROWS_WITH(bed.step(), Catch::Contains("particle 0 has a non-finite"));
         });
     });
+}
+
+TEST_CASE("a gas checkpoint continues the bed bit for bit and only with its own particles") {
+    // Sequential coupling here; the lagged one end to end in cli_tests.cmake (`safire run
+    // --restart`).
+    const Scene scene = parse_scene(small_bed(500, "superficial_velocity = 0.9\n"));
+    const GasScene g = read_gas_scene(scene);
+    const auto dir = std::filesystem::temp_directory_path() / "safire_gas_checkpoint_test";
+    const auto particles_file = dir / "checkpoint.state", gas_file = dir / "gas.state";
+    with_settled_bed(scene, [&](auto& engine, double t0) {
+        using E = std::decay_t<decltype(engine)>;
+        // Every pressure sample, then every coordinate.
+        const auto trace = [](const auto& bed) {
+            std::vector<double> out;
+            for (const auto& s : bed.samples())
+                out.push_back(s.pressure_drop);
+            for (const auto& x : bed.engine().positions())
+                out.insert(out.end(), x.data(), x.data() + x.size());
+            return out;
+        };
+        with_drag(g, [&](auto drag) {
+            FluidizedBed bed(engine, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+            bed.advance_to(t0 + 0.02);
+            save_state(engine, law_name_of(engine), particles_file);
+            save_gas_state(bed, gas_file);
+            bed.advance_to(t0 + 0.04);
+
+            E restarted = std::get<E>(make_engine(scene));
+            load_state(restarted, law_name_of(restarted), particles_file);
+            FluidizedBed again(restarted, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+            load_gas_state(again, gas_file);
+            again.advance_to(t0 + 0.04);
+            CHECK(trace(again) == trace(bed));
+
+            // The particles of another step: a run stopped between its two files.
+            CHECK_THROWS_WITH(load_gas_state(bed, gas_file),
+                              Catch::Contains("stopped between the two files"));
+            // The particles of the checkpoint in a gas of another grid.
+            std::string text = small_bed(500, "superficial_velocity = 0.9\n");
+            const std::string cells = "cells = [7, 28]";
+            text.replace(text.find(cells), cells.size(), "cells = [7, 27]");
+            const Scene other = parse_scene(text);
+            const GasScene og = read_gas_scene(other);
+            E third = std::get<E>(make_engine(other));
+            load_state(third, law_name_of(third), particles_file);
+            FluidizedBed coarser(third, other, og, VelocitySchedule{og.superficial_velocity}, drag);
+            CHECK_THROWS_WITH(load_gas_state(coarser, gas_file), Catch::Contains("another grid"));
+        });
+    });
+    std::filesystem::remove_all(dir);
 }

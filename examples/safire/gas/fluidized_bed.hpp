@@ -98,6 +98,7 @@ public:
     const std::vector<PressureSample>& samples() const { return samples_; }
     const GasCoupling<Dim, Drag>& coupling() const { return coupling_; }
     E& engine() { return engine_; }
+    const E& engine() const { return engine_; }
     // Wall time of the gas steps (s); a lagged bed's run beside the particles.
     double gas_seconds() const { return gas_seconds_; }
     long unconverged_steps() const { return unconverged_; }
@@ -105,6 +106,22 @@ public:
         return samples_.empty() ? 0.0 : static_cast<double>(iterations_) / samples_.size();
     }
     double max_mass_residual() const { return max_residual_; }
+
+    // The gas and the pressure record, for a checkpoint between two step()s (the engine's state
+    // is saved apart). The wall time of the gas is not saved: it is this process's.
+    template <class Archive>
+    void save(Archive& a) const {
+        coupling_.solver().save(a);
+        a(samples_, unconverged_, iterations_, max_residual_);
+    }
+    // Returns false, with the bed unchanged, if the archive's gas is of another grid.
+    template <class Archive>
+    bool load(Archive& a) {
+        if (!coupling_.solver().load(a))
+            return false;
+        a(samples_, unconverged_, iterations_, max_residual_);
+        return true;
+    }
     double weight_per_area() const {
         return bed_weight_per_area(engine_, coupling_.solver().gas().density, scene_gravity(),
                                    coupling_.grid().cross_section());

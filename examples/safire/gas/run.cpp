@@ -4,7 +4,10 @@
 // (gas_NNNN.vtk every output.vtk_every; voidage_NNNN.png and the particles' snapshot bed_NNNN.png,
 // the centre slice of a 3D bed, every output.png_every), the bed's time series (series.csv, every
 // output.csv_every: bridges, necks, liquid; driver.hpp) and summary.txt; prints the summary
-// (--json: as JSON).
+// (--json: as JSON). Every output.checkpoint_every it saves the particles (checkpoint.state)
+// and the gas (gas_checkpoint.state, gas_state.hpp); --restart continues the last checkpoint
+// to --duration as if the run had not stopped: the same outputs, to the bit, and the summary
+// of the whole run (its wall time and gas share are the restarted part's).
 
 #include "../driver.hpp"
 #include "../engine_variant.hpp"
@@ -13,6 +16,7 @@
 #include "../scene_command.hpp"
 #include "fluidized_bed.hpp"
 #include "gas_output.hpp"
+#include "gas_state.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -26,14 +30,15 @@
 namespace safire {
 namespace {
 
-std::string numbered(const char* stem, int k, const char* ext) {
+std::string numbered(const char* stem, long k, const char* ext) {
     char name[64];
-    std::snprintf(name, sizeof name, "%s_%04d.%s", stem, k, ext);
+    std::snprintf(name, sizeof name, "%s_%04ld.%s", stem, k, ext);
     return name;
 }
 
 std::string run_bed(const std::vector<std::string>& args) {
-    auto [scene, options] = scene_command_line("run", args, {"threads", "duration"}, {"json"});
+    auto [scene, options] =
+        scene_command_line("run", args, {"threads", "duration"}, {"json", "restart"});
     const int threads = apply_threads(options);
     const double duration = options.number("duration", scene.duration);
     if (!(duration > 0.0))
@@ -48,20 +53,34 @@ std::string run_bed(const std::vector<std::string>& args) {
     }
     const auto out = scene.output_directory;
     std::filesystem::create_directories(out);
+    const bool restart = options.flag("restart");
     return with_engine(scene, [&](auto& engine) {
-        start_from_bed(engine, scene);
+        if (restart)
+            load_state(engine, law_name_of(engine), scene.checkpoint_file());
+        else
+            start_from_bed(engine, scene);
+        const double t0 = engine.time();
+        if (!(duration > t0 + 0.5 * engine.time_step()))
+            throw usage_error("option --duration: the checkpoint is at " + std::to_string(t0) +
+                              " s already");
         const BedSummary at_start = summarize(engine);
         return gas::with_drag(g, [&](auto drag) {
             gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
+            if (restart)
+                gas::load_gas_state(bed, scene.gas_checkpoint_file());
             std::optional<SeriesCsv<std::decay_t<decltype(engine)>>> series;
             if (scene.csv_every > 0.0)
                 series.emplace(scene, engine);
             const auto wall0 = std::chrono::steady_clock::now();
-            Progress progress("run", 0.0, duration, 0);
+            Progress progress("run", t0, duration, engine.steps());
             // The gas maps and snapshots after the first gas step, then every vtk_every and
-            // png_every s of simulated time, numbered in order.
-            int vtk = 0, png = 0;
-            long next_vtk = 0, next_png = 0;
+            // png_every s of simulated time, numbered by that time, so that a restarted run
+            // numbers on from its checkpoint's.
+            const auto first_due = [&](double every) {
+                return restart ? detail::next_index(t0, every) : 0L;
+            };
+            long next_vtk = first_due(scene.vtk_every), next_png = first_due(scene.png_every);
+            long next_checkpoint = detail::next_index(t0, scene.checkpoint_every);
             while (engine.time() < duration - 0.5 * engine.time_step()) {
                 bed.step();
                 if (series)
@@ -69,12 +88,16 @@ std::string run_bed(const std::vector<std::string>& args) {
                 progress.update(engine.time(), engine.steps());
                 const double t = detail::output_time(engine);
                 if (detail::due(t, scene.vtk_every, next_vtk))
-                    gas::write_gas_vtk(out / numbered("gas", vtk++, "vtk"), bed.coupling());
+                    gas::write_gas_vtk(out / numbered("gas", next_vtk - 1, "vtk"), bed.coupling());
                 if (detail::due(t, scene.png_every, next_png)) {
-                    write_png(engine, out / numbered("bed", png, "png"));
-                    gas::write_cell_png(out / numbered("voidage", png++, "png"),
+                    write_png(engine, out / numbered("bed", next_png - 1, "png"));
+                    gas::write_cell_png(out / numbered("voidage", next_png - 1, "png"),
                                         bed.coupling().voidage(), g.cells, scene.dimension, 0.3,
                                         1.0);
+                }
+                if (detail::due(t, scene.checkpoint_every, next_checkpoint)) {
+                    save_state(engine, law_name_of(engine), scene.checkpoint_file());
+                    gas::save_gas_state(bed, scene.gas_checkpoint_file());
                 }
             }
             progress.finish(engine.time(), engine.steps());
@@ -105,7 +128,7 @@ std::string run_bed(const std::vector<std::string>& args) {
             r.add("simple_iterations_per_gas_step", bed.mean_iterations());
             r.add("unconverged_gas_steps", static_cast<double>(bed.unconverged_steps()));
             r.add("wall_time", wall, "s");
-            r.add("wall_seconds_per_simulated_second", wall / engine.time());
+            r.add("wall_seconds_per_simulated_second", wall / (engine.time() - t0));
             // Lagged: the gas's own thread's time, beside the particles' (fluidized_bed.hpp).
             r.add("gas_share_of_wall_time", bed.gas_seconds() / wall);
             r.add_text("coupling",

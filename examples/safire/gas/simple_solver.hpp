@@ -147,6 +147,37 @@ public:
     // Start from the current voidage as the old time level (no d(eps)/dt in the first step).
     void reset_time_level() { voidage_old_ = voidage_; }
 
+    // What the next step() starts from: the gas velocity and pressure the last step left, and
+    // its voidage as the old time level (the inputs are set anew before every step). A
+    // checkpoint with these continues the run bit for bit.
+    template <class Archive>
+    void save(Archive& a) const {
+        const std::uint8_t started = started_;
+        a(started, pressure_, voidage_old_);
+        for (int axis = 0; axis < Dim; ++axis)
+            a(velocity_[axis]);
+    }
+    // Returns false, with the solver unchanged, if the archive's fields are of another grid.
+    template <class Archive>
+    bool load(Archive& a) {
+        std::uint8_t started = 0;
+        std::vector<double> pressure, voidage_old;
+        std::array<std::vector<double>, Dim> velocity;
+        a(started, pressure, voidage_old);
+        bool fits = pressure.size() == pressure_.size() && voidage_old.size() == pressure_.size();
+        for (int axis = 0; axis < Dim; ++axis) {
+            a(velocity[axis]);
+            fits = fits && velocity[axis].size() == velocity_[axis].size();
+        }
+        if (!fits)
+            return false;
+        started_ = started != 0;
+        pressure_ = std::move(pressure);
+        voidage_old_ = std::move(voidage_old);
+        velocity_ = std::move(velocity);
+        return true;
+    }
+
     // One implicit time step of length dt (s).
     StepReport step(double dt) {
         cohesive::require_positive("gas time step", dt);
