@@ -60,7 +60,7 @@ std::string run_bed(const std::vector<std::string>& args) {
         else
             start_from_bed(engine, scene);
         const double t0 = engine.time();
-        if (!(duration > t0 + 0.5 * engine.time_step()))
+        if (restart && !(duration > t0 + 0.5 * engine.time_step()))
             throw usage_error("option --duration: the checkpoint is at " + std::to_string(t0) +
                               " s already");
         const BedSummary at_start = summarize(engine);
