@@ -1,13 +1,14 @@
-// `safire run SCENE.toml`: a fluidized-bed run (Mikami 1998, 3.3-3.5): the scene's settled bed
-// (`safire settle`) fluidized by the gas of its [gas] table for [run] duration. Leaves in the
-// output directory the bed pressure drop (pressure_drop.csv, pressure_drop.png), gas maps
-// (gas_NNNN.vtk every output.vtk_every; voidage_NNNN.png and the particles' snapshot bed_NNNN.png,
-// the centre slice of a 3D bed, every output.png_every), the bed's time series (series.csv, every
-// output.csv_every: bridges, necks, liquid; driver.hpp) and summary.txt; prints the summary
-// (--json: as JSON). Every output.checkpoint_every it saves the particles (checkpoint.state)
-// and the gas (gas_checkpoint.state, gas_state.hpp); --restart continues the last checkpoint
-// to --duration as if the run had not stopped: the same outputs, to the bit, and the summary
-// of the whole run (its wall time and gas share are the restarted part's).
+// `safire run SCENE.toml [--threads T] [--duration D] [--restart] [--json]`: a fluidized-bed
+// run (Mikami 1998, 3.3-3.5): the scene's settled bed (`safire settle`) fluidized by the gas of
+// its [gas] table for [run] duration. Leaves in the output directory the bed pressure drop
+// (pressure_drop.csv, pressure_drop.png), gas maps (gas_NNNN.vtk every output.vtk_every;
+// voidage_NNNN.png and the particles' snapshot bed_NNNN.png, the centre slice of a 3D bed, every
+// output.png_every), the bed's time series (series.csv, every output.csv_every: bridges, necks,
+// liquid; driver.hpp) and summary.txt; prints the summary (--json: as JSON). Every
+// output.checkpoint_every it saves the particles (checkpoint.state) and the gas
+// (gas_checkpoint.state, gas_state.hpp); --restart continues the last checkpoint to --duration
+// as if the run had not stopped: the same outputs, to the bit, and the summary of the whole run
+// (its wall time and gas share are the restarted part's).
 
 #include "../driver.hpp"
 #include "../engine_variant.hpp"
@@ -147,7 +148,9 @@ std::string run_bed(const std::vector<std::string>& args) {
 }
 
 const bool registered = register_command(
-    "run", {"fluidize the settled bed with the scene's [gas]; pressure drop, gas maps", run_bed});
+    "run", {"fluidize the settled bed with the scene's [gas]; pressure drop, gas maps, checkpoints "
+            "(--restart continues the last)",
+            run_bed});
 
 } // namespace
 } // namespace safire
