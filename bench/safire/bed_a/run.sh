@@ -23,6 +23,9 @@
 #            rise/: whether the bed then bubbles as a whole instead of lifting as one plug
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
 #            over 0.35 s)
+#   rise_umf `safire umf --json` with u0 raised from zero over 0.4 s, held at 1.2 m/s to 1.0 s
+#            (UMF_HOLD, the rise included) and decreased to zero over UMF_RAMP (default 1.5 s),
+#            into rise_umf/: the bed slugs before the ramp, as it does in rise
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
 # repository root); each command's JSON to <stage>.json beside it, its progress to <stage>.err.
 # THREADS threads (default 2), nice 10 (OpenMP's default wait policy since day 6). The runs
@@ -100,6 +103,14 @@ for stage in $stages; do
             "$scene" > "$out/rise/scene.toml"
         job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-1.5}" ;;
     umf) job umf umf "$scene" ;;
+    rise_umf)
+        mkdir -p "$out/rise_umf"
+        cp "$out/settled.bed" "$out/rise_umf/"
+        sed -e "s|^directory = .*|directory = \"$out/rise_umf\"|" \
+            -e "s|^step_ratio = 10|step_ratio = 10\nstart_up_time = 0.4 # s|" \
+            -e "s|^hold = 0.1 |hold = ${UMF_HOLD:-1.0} |" -e "s|^ramp = 0.35 |ramp = ${UMF_RAMP:-1.5} |" \
+            "$scene" > "$out/rise_umf/scene.toml"
+        job rise_umf umf "$out/rise_umf/scene.toml" ;;
     *) echo "unknown stage '$stage'" >&2; exit 2 ;;
     esac
 done
