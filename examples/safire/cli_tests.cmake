@@ -14,12 +14,17 @@ cohesive_add_cli_test(NAME safire_missing_scene_is_an_error EXIT 2
 cohesive_add_cli_test(NAME safire_unknown_subcommand_is_an_error EXIT 2
                       COMMAND $<TARGET_FILE:safire> fluidise ${_scenes}/default.toml)
 
-# A restarted run continues bit for bit: `dem`, and `run` with its gas beside the particles.
-foreach(command dem run)
+# A restarted run continues bit for bit: `dem`, and `run` and `umf` with their gas beside the
+# particles.
+foreach(command dem run umf)
     set(_gas "")
     if(command STREQUAL "run")
         string(CONCAT _gas "-DGAS=[gas]\ncells = [5, 11]\ninlet = \"distributor\"\n"
                       "superficial_velocity = 1.2\nstep_ratio = 10\ncoupling = \"lagged\"\n")
+    elseif(command STREQUAL "umf") # umf_test.cmake's experiment, which finds a u_mf
+        string(CONCAT _gas "-DGAS=[gas]\ncells = [5, 11]\ninlet = \"distributor\"\n"
+                      "superficial_velocity = 1.2\n[gas.umf]\nstart_velocity = 1.2\nhold = 0.1\n"
+                      "ramp = 0.6\n")
     endif()
     add_test(NAME safire_${command}_restart_continues_bit_for_bit
              COMMAND ${CMAKE_COMMAND} -DSAFIRE=$<TARGET_FILE:safire>

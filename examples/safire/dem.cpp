@@ -13,10 +13,7 @@ std::string run_dem(const std::vector<std::string>& args) {
     auto [scene, options] = scene_command_line("dem", args, {"threads"}, {"restart", "json"});
     const int threads = apply_threads(options);
     return with_engine(scene, [&](auto& engine) {
-        if (options.flag("restart"))
-            load_state(engine, law_name_of(engine), scene.checkpoint_file());
-        else
-            start_from_bed(engine, scene);
+        start_or_restart(engine, scene, options.flag("restart"), scene.checkpoint_file());
         RunOutputs outputs(scene, engine);
         run_until(
             engine, scene.duration, [](auto&) {}, outputs, "dem");

@@ -27,6 +27,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
 
 namespace safire {
 
@@ -182,16 +183,40 @@ private:
     long next_ = 0;
 };
 
+// The engine's state saved to `file` every output.checkpoint_every s of simulated time
+// (atomically: a run stopped while writing leaves the previous checkpoint).
+template <class E>
+class Checkpoints {
+public:
+    Checkpoints(const Scene& s, const E& e, std::filesystem::path file)
+        : every_(s.checkpoint_every), next_(detail::next_index(e.time(), every_)),
+          file_(std::move(file)) {}
+
+    // Saves a checkpoint if one fell due by the engine's time; true if it did, so that a
+    // coupled code can save its own state beside it.
+    bool after_step(const E& e) {
+        if (!detail::due(detail::output_time(e), every_, next_))
+            return false;
+        save_state(e, law_name_of(e), file_);
+        return true;
+    }
+
+private:
+    double every_;
+    long next_;
+    std::filesystem::path file_;
+};
+
 template <class E>
 class RunOutputs {
 public:
     // Called when a checkpoint is written, so a coupled code can save its own state beside it.
     std::function<void(const std::filesystem::path& directory)> on_checkpoint;
 
-    RunOutputs(const Scene& s, const E& e) : scene_(s), series_(s, e) {
+    RunOutputs(const Scene& s, const E& e)
+        : scene_(s), series_(s, e), checkpoints_(s, e, s.checkpoint_file()) {
         next_vtk_ = detail::next_index(e.time(), s.vtk_every);
         next_png_ = detail::next_index(e.time(), s.png_every);
-        next_checkpoint_ = detail::next_index(e.time(), s.checkpoint_every);
     }
 
     void after_step(const E& e) {
@@ -207,17 +232,15 @@ public:
             write_png(e, dir / name);
         }
         series_.after_step(e);
-        if (detail::due(t, scene_.checkpoint_every, next_checkpoint_)) {
-            save_state(e, law_name_of(e), scene_.checkpoint_file());
-            if (on_checkpoint)
-                on_checkpoint(dir);
-        }
+        if (checkpoints_.after_step(e) && on_checkpoint)
+            on_checkpoint(dir);
     }
 
 private:
     const Scene& scene_;
     SeriesCsv<E> series_;
-    long next_vtk_ = 0, next_png_ = 0, next_checkpoint_ = 0;
+    Checkpoints<E> checkpoints_;
+    long next_vtk_ = 0, next_png_ = 0;
 };
 
 // Steps the engine to t_end with the outputs and a progress line; before_step(engine) is

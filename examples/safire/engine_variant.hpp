@@ -103,4 +103,17 @@ void start_from_bed(E& engine, const Scene& s) {
     start_bridges(engine, s);
 }
 
+// A run's start: the scene's settled bed, or with `restart` the run's checkpoint (its bridges
+// and clock as they were).
+template <class E>
+void start_or_restart(E& engine, const Scene& s, bool restart,
+                      const std::filesystem::path& checkpoint) {
+    if (!restart)
+        return start_from_bed(engine, s);
+    if (!std::filesystem::exists(checkpoint))
+        throw run_error("no checkpoint at '" + checkpoint.string() +
+                        "' to restart from: a run writes one every [output] checkpoint_every s");
+    load_state(engine, law_name_of(engine), checkpoint);
+}
+
 } // namespace safire

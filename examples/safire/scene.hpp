@@ -113,10 +113,14 @@ struct Scene {
 
     // The settled bed saved by `safire settle`, that later runs start from.
     std::filesystem::path bed_file() const { return output_directory / "settled.bed"; }
-    std::filesystem::path checkpoint_file() const { return output_directory / "checkpoint.state"; }
-    // `safire run` writes its gas beside checkpoint_file() (gas/gas_state.hpp).
-    std::filesystem::path gas_checkpoint_file() const {
-        return output_directory / "gas_checkpoint.state";
+    // A run's checkpoint (output.checkpoint_every): the particles, and with gas the gas beside
+    // them (gas/gas_state.hpp). `safire dem` and `safire run` write these; `safire umf` adds the
+    // prefix "umf_", so that a u_mf experiment and a run of one scene keep their own.
+    std::filesystem::path checkpoint_file(const std::string& prefix = "") const {
+        return output_directory / (prefix + "checkpoint.state");
+    }
+    std::filesystem::path gas_checkpoint_file(const std::string& prefix = "") const {
+        return output_directory / (prefix + "gas_checkpoint.state");
     }
     double particle_radius() const { return 0.5 * diameter; }
     double particle_mass() const;

@@ -56,10 +56,7 @@ std::string run_bed(const std::vector<std::string>& args) {
     std::filesystem::create_directories(out);
     const bool restart = options.flag("restart");
     return with_engine(scene, [&](auto& engine) {
-        if (restart)
-            load_state(engine, law_name_of(engine), scene.checkpoint_file());
-        else
-            start_from_bed(engine, scene);
+        start_or_restart(engine, scene, restart, scene.checkpoint_file());
         const double t0 = engine.time();
         if (restart && !(duration > t0 + 0.5 * engine.time_step()))
             throw usage_error("option --duration: the checkpoint is at " + std::to_string(t0) +
@@ -81,7 +78,7 @@ std::string run_bed(const std::vector<std::string>& args) {
                 return restart ? detail::next_index(t0, every) : 0L;
             };
             long next_vtk = first_due(scene.vtk_every), next_png = first_due(scene.png_every);
-            long next_checkpoint = detail::next_index(t0, scene.checkpoint_every);
+            Checkpoints checkpoints(scene, engine, scene.checkpoint_file());
             while (engine.time() < duration - 0.5 * engine.time_step()) {
                 bed.step();
                 if (series)
@@ -96,10 +93,8 @@ std::string run_bed(const std::vector<std::string>& args) {
                                         bed.coupling().voidage(), g.cells, scene.dimension, 0.3,
                                         1.0);
                 }
-                if (detail::due(t, scene.checkpoint_every, next_checkpoint)) {
-                    save_state(engine, law_name_of(engine), scene.checkpoint_file());
+                if (checkpoints.after_step(engine))
                     gas::save_gas_state(bed, scene.gas_checkpoint_file());
-                }
             }
             progress.finish(engine.time(), engine.steps());
             const double wall =
