@@ -1,12 +1,14 @@
 // cohesive-calc bridge: the static liquid-bridge force of one model at one gap, or its force
 // curve, in the thesis' dimensionless variables (Mikami 1998, 2.2): V^ = V / R^3, h^ = h / R,
-// F^ = F / (pi R gamma).
+// F^ = F / (pi R gamma); with a point, the bridge's rupture gap and the work it does from
+// contact to rupture, W^ = W / (pi R^2 gamma) (rupture_work.hpp).
 
 #include "command.hpp"
 
 #include <cohesive/bridge/liquid/laplace_young.hpp>
 #include <cohesive/bridge/liquid/mikami_regression.hpp>
 #include <cohesive/bridge/liquid/rabinovich.hpp>
+#include <cohesive/bridge/liquid/rupture_work.hpp>
 #include <cohesive/bridge/liquid/tabulated_exact.hpp>
 #include <cohesive/bridge/liquid/toroidal.hpp>
 #include <cohesive/bridge/liquid/willett.hpp>
@@ -101,6 +103,7 @@ std::string run_bridge(const std::vector<std::string>& args) {
     calc::Report r;
     r.add("force_hat", ruptured ? 0.0 : b.force_hat(h));
     r.add("rupture_gap_hat", b.rupture_gap_hat);
+    r.add("rupture_work_hat", rupture_work_hat(b.force_hat, b.rupture_gap_hat));
     r.add("filling_angle", ruptured ? std::numeric_limits<double>::quiet_NaN() : b.filling_angle(h),
           "rad");
     r.add_bool("ruptured", ruptured);

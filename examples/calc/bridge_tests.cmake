@@ -1,9 +1,10 @@
 # cohesive-calc bridge: JSON keys, the thesis' regression as printed (Eq. 2.8 evaluated by hand),
+# the work to rupture (the library's test checks its values),
 # the exact solver's limit, rupture, the curve, and one-line errors with status 2.
 set(_calc $<TARGET_FILE:cohesive-calc>)
 # Eq. 2.9 at V^ = 1e-3, theta = 0, h^ = 0: exp(0.61125) + 0.04899 = 1.89172 (by hand).
 cohesive_add_cli_test(NAME calc_bridge_mikami_json
-    MATCH "\\{\"force_hat\": 1\\.8917159[0-9]*, \"rupture_gap_hat\": [0-9.e-]+, \"filling_angle\": null, \"ruptured\": false\\}"
+    MATCH "\\{\"force_hat\": 1\\.8917159[0-9]*, \"rupture_gap_hat\": [0-9.e-]+, \"rupture_work_hat\": 0\\.04[0-9]*, \"filling_angle\": null, \"ruptured\": false\\}"
     COMMAND ${_calc} bridge --model mikami --volume-hat 1e-3 --angle 0 --gap-hat 0 --json)
 # Willett's full form at contact, V^ = 1e-3, theta = 0: 2 exp(f1), f1 = -0.44507 - 0.1119 x
 # - 0.012101 x^2 - 0.0005 x^3 with x = ln 1e-3: 1.8375617 (by hand).
@@ -15,7 +16,7 @@ cohesive_add_cli_test(NAME calc_bridge_exact_wall
     MATCH "\"force_hat\": 3\\.98[0-9]*, .*\"filling_angle\": 0\\.01[0-9]*, \"ruptured\": false"
     COMMAND ${_calc} bridge --model exact --geometry sphere-wall --volume-hat 1e-7 --gap-hat 0 --json)
 cohesive_add_cli_test(NAME calc_bridge_ruptured
-    MATCH "\"force_hat\": 0, \"rupture_gap_hat\": 0\\.10[0-9]*, \"filling_angle\": null, \"ruptured\": true"
+    MATCH "\"force_hat\": 0, \"rupture_gap_hat\": 0\\.10[0-9]*, \"rupture_work_hat\": 0\\.04[0-9]*, \"filling_angle\": null, \"ruptured\": true"
     COMMAND ${_calc} bridge --model table --volume-hat 1e-3 --gap-hat 0.2 --json)
 cohesive_add_cli_test(NAME calc_bridge_curve MATCH "gap_hat,force_hat.0,1\\.87938[0-9]*.*,0.$"
     COMMAND ${_calc} bridge --model willett --volume-hat 1e-3 --angle 20 --curve 5)

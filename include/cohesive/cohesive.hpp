@@ -12,6 +12,7 @@
 #include <cohesive/bridge/liquid/mikami_regression.hpp>
 #include <cohesive/bridge/liquid/pair_contact_angle.hpp>
 #include <cohesive/bridge/liquid/rabinovich.hpp>
+#include <cohesive/bridge/liquid/rupture_work.hpp>
 #include <cohesive/bridge/liquid/tabulated_exact.hpp>
 #include <cohesive/bridge/liquid/toroidal.hpp>
 #include <cohesive/bridge/liquid/viscous_bridge.hpp>

@@ -1,16 +1,17 @@
 // The bridge's energy ledger: a form-stretch-rupture cycle dissipates the integral of the force
-// over the gap, checked against an adaptive Gauss-Kronrod quadrature of the model's own force
-// curve, and against the kinetic energy two integrated spheres actually lose.
+// over the gap, checked against rupture_work_hat (an adaptive Gauss-Kronrod quadrature of the
+// model's own force curve, itself checked against the test model's closed form), and against
+// the kinetic energy two integrated spheres actually lose.
 #include "contacts.hpp"
 #include "exponential_model.hpp"
 
 #include <cohesive/bridge/liquid/liquid_bridge.hpp>
 #include <cohesive/bridge/liquid/mikami_regression.hpp>
+#include <cohesive/bridge/liquid/rupture_work.hpp>
 #include <cohesive/core/material.hpp>
 #include <cohesive/elastic/linear_spring_dashpot.hpp>
 #include <cohesive/law/contact_law.hpp>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -30,16 +31,12 @@ LiquidFilms films_for(double v) {
     return films;
 }
 
-// The integral of F = pi R gamma F^(h / R) from 0 to h_c, by quadrature of the model.
+// The work F = pi R gamma F^(h / R) does from 0 to h_c (J): W = pi R^2 gamma W^.
 template <class Model>
 double work_to_rupture(const Model& m, BridgeGeometry g, double radius, double volume_hat,
                        double theta) {
-    const double hc = radius * m.rupture_gap_hat(g, volume_hat, theta);
-    const auto force = [&](double gap) {
-        return std::numbers::pi * radius * gamma_water *
-               m.force_hat(g, volume_hat, theta, gap / radius);
-    };
-    return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(force, 0.0, hc, 15, 1e-14);
+    return std::numbers::pi * radius * radius * gamma_water *
+           rupture_work_hat(m, g, volume_hat, theta, 1e-14);
 }
 
 // Drives a bridge along a list of gaps (forming at the first), returns everything dissipated.
@@ -123,6 +120,16 @@ TEST_CASE("stored energy is path independent: back and forth, then rupture",
     const double exact = std::numbers::pi * r1 * gamma_water * 2.0 * l * (1.0 - std::exp(-hc / l));
     CHECK(work_to_rupture(ExponentialModel{}, BridgeGeometry::sphere_sphere, r1, vh, theta) ==
           Approx(exact).epsilon(1e-12));
+    // The same closed form at a wall (k = 4) and at 40 deg: W^ = k cos(theta) l^ (1 -
+    // e^(-h_c^/l^)).
+    for (const auto g : {BridgeGeometry::sphere_sphere, BridgeGeometry::sphere_wall})
+        for (const double angle : {0.0, 40.0 * std::numbers::pi / 180.0}) {
+            const ExponentialModel m;
+            const double l_hat = ExponentialModel::decay_length_hat(v);
+            const double w_hat = ExponentialModel::prefactor(g) * std::cos(angle) * l_hat *
+                                 (1.0 - std::exp(-m.rupture_gap_hat(g, v, angle) / l_hat));
+            CHECK(rupture_work_hat(m, g, v, angle) == Approx(w_hat).epsilon(1e-10));
+        }
     // The rectangle of the last 0.1 % below h_c costs O(dh^2 F') = 1e-8 relative.
     const double relative_error = dissipated / exact - 1.0;
     CAPTURE(exact, relative_error);
