@@ -3,12 +3,14 @@
 //   bench_bridge_report DOCS_DIR [Google Benchmark options]
 // Errors: every model against the exact solver (LaplaceYoungSolver) on the standard grid
 // V^ in {1e-5, 1e-4, 1e-3, 1e-2}, theta in {0, 10, ..., 50} deg, 20 gaps h^ = k h_c^ / 20,
-// k = 0..19 (h_c^ the exact rupture gap). Costs: the benchmarks of bench_bridge_models, run
-// here in the same process.
+// k = 0..19 (h_c^ the exact rupture gap), and each model's work to rupture W^ (the integral of
+// its own force curve to its own rupture gap, rupture_work.hpp) against the exact bridge's.
+// Costs: the benchmarks of bench_bridge_models, run here in the same process.
 
 #include "bridge_model_set.hpp"
 
 #include <cohesive/bridge/liquid/laplace_young.hpp>
+#include <cohesive/bridge/liquid/rupture_work.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -33,7 +35,7 @@ constexpr double max_angle_deg = 50.0;
 
 // The exact bridges of one grid case.
 struct Case {
-    double volume_hat, contact_angle, rupture_gap_hat;
+    double volume_hat, contact_angle, rupture_gap_hat, rupture_work_hat;
     std::vector<double> gap_hat, force_hat;
 };
 
@@ -45,7 +47,8 @@ struct Model {
 
 struct Errors {
     double force_max = 0.0, force_rms = 0.0, rupture_max = 0.0, rupture_rms = 0.0;
-    std::string force_where, rupture_where;
+    double work_max = 0.0, work_rms = 0.0;
+    std::string force_where, rupture_where, work_where;
 };
 
 std::string where(double v, double theta, double u) {
@@ -58,15 +61,26 @@ std::string where(double v, double theta, double u) {
 
 Errors measure(const Model& m, BridgeGeometry g, const std::vector<Case>& cases) {
     Errors e;
-    double sum_f = 0.0, sum_r = 0.0;
+    double sum_f = 0.0, sum_r = 0.0, sum_w = 0.0;
     std::size_t n_f = 0;
     for (const auto& c : cases) {
-        const double r =
-            std::abs(m.rupture(g, c.volume_hat, c.contact_angle) / c.rupture_gap_hat - 1.0);
+        const double hc = m.rupture(g, c.volume_hat, c.contact_angle);
+        const double r = std::abs(hc / c.rupture_gap_hat - 1.0);
         sum_r += r * r;
         if (r > e.rupture_max) {
             e.rupture_max = r;
             e.rupture_where = where(c.volume_hat, c.contact_angle, -1.0);
+        }
+        const double w =
+            cohesive::rupture_work_hat(
+                [&](double h) { return m.force(g, c.volume_hat, c.contact_angle, h); }, hc, 1e-8) /
+                c.rupture_work_hat -
+            1.0;
+        sum_w += w * w;
+        if (std::abs(w) > e.work_max) {
+            e.work_max = std::abs(w);
+            e.work_where = where(c.volume_hat, c.contact_angle, -1.0) +
+                           (w > 0 ? " (too much)" : " (too little)");
         }
         for (std::size_t k = 0; k < c.gap_hat.size(); ++k) {
             const double f =
@@ -83,6 +97,7 @@ Errors measure(const Model& m, BridgeGeometry g, const std::vector<Case>& cases)
     }
     e.force_rms = std::sqrt(sum_f / n_f);
     e.rupture_rms = std::sqrt(sum_r / cases.size());
+    e.work_rms = std::sqrt(sum_w / cases.size());
     return e;
 }
 
@@ -157,7 +172,13 @@ int main(int argc, char** argv) {
             for (double d = 0.0; d <= max_angle_deg + 1e-9; d += 10.0) {
                 const cohesive::LaplaceYoungSolver s(g, v, d * deg);
                 const cohesive::LaplaceYoungSolver fine(g, v, d * deg, cohesive::Quadrature::fine);
-                Case c{v, d * deg, s.rupture_gap_hat(), {}, {}};
+                Case c{v,
+                       d * deg,
+                       s.rupture_gap_hat(),
+                       cohesive::rupture_work_hat([&](double h) { return s.at_gap(h).force_hat; },
+                                                  s.rupture_gap_hat(), 1e-10),
+                       {},
+                       {}};
                 conv_rupture = std::max(conv_rupture,
                                         std::abs(c.rupture_gap_hat / fine.rupture_gap_hat() - 1));
                 for (int k = 0; k < 20; ++k) {
@@ -199,7 +220,10 @@ int main(int argc, char** argv) {
           "h^ = k h_c^ / 20, k = 0..19, h_c^ the exact rupture gap: 480 sphere-sphere and 480 "
           "sphere-wall points. Force error |F_model / F_exact - "
           "1| (a model that has already ruptured there counts 100 %); rupture-gap error "
-          "|h_c,model / h_c,exact - 1| per (V^, theta). Cost: Google Benchmark, CPU ns per "
+          "|h_c,model / h_c,exact - 1| per (V^, theta); work error |W_model / W_exact - 1| "
+          "per (V^, theta), W^ the integral of a model's own force from contact to its own "
+          "rupture gap (rupture_work.hpp): the energy a bridged pair must lose to escape, "
+          "which decides whether a collision is captured. Cost: Google Benchmark, CPU ns per "
           "force evaluation over the standard grid's inputs (bench_bridge_models measures the "
           "same), and as a ratio to the printed regression measured in the same run.\n\n";
 
@@ -287,22 +311,24 @@ int main(int argc, char** argv) {
         const double base = cost("mikami", g);
         md << "## " << cohesive::to_string(g) << "\n\n"
            << "| model | source | force error max | force error RMS | rupture-gap error max | "
-              "rupture-gap error RMS | cost (ns) | cost / mikami |\n"
-              "|---|---|---|---|---|---|---|---|\n";
+              "rupture-gap error RMS | work error max | work error RMS | cost (ns) | cost / "
+              "mikami |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& m : models) {
             const Errors e = measure(m, g, grid[g]);
             md << "| " << m.name << " | " << m.source << " | " << pct(e.force_max) << " | "
                << pct(e.force_rms) << " | " << pct(e.rupture_max) << " | " << pct(e.rupture_rms)
-               << " | " << num(cost(m.name, g), 3) << " | " << num(cost(m.name, g) / base, 3)
-               << " |\n";
+               << " | " << pct(e.work_max) << " | " << pct(e.work_rms) << " | "
+               << num(cost(m.name, g), 3) << " | " << num(cost(m.name, g) / base, 3) << " |\n";
         }
-        md << "| exact | LaplaceYoungSolver, solved per call | 0 | 0 | 0 | 0 | "
+        md << "| exact | LaplaceYoungSolver, solved per call | 0 | 0 | 0 | 0 | 0 | 0 | "
            << num(cost("exact", g), 3) << " | " << num(cost("exact", g) / base, 3) << " |\n\n"
            << "Where each model is worst:\n\n";
         for (const auto& m : models) {
             const Errors e = measure(m, g, grid[g]);
             md << "- " << m.name << ": force " << pct(e.force_max) << " at " << e.force_where
-               << "; rupture gap " << pct(e.rupture_max) << " at " << e.rupture_where << ".\n";
+               << "; rupture gap " << pct(e.rupture_max) << " at " << e.rupture_where << "; work "
+               << pct(e.work_max) << " at " << e.work_where << ".\n";
         }
         md << "\n";
     }
