@@ -1,6 +1,9 @@
 # `safire umf` end to end on a small wet bed: settle it, ramp u0 down, and read the summary. It
 # must give a u_mf, and the liquid at the end must equal the liquid at the start (films plus
-# bridges, counted in integer units by the engine).
+# bridges, counted in integer units by the engine). This bed is too small to be a fluidized bed:
+# it stays a cohesive plug (its drop exceeds its weight at 1.2 m/s), and even without bridges it
+# is thrown about during the short hold, so the u_mf here tests the wiring, not the physics
+# (the full-size beds' u_mf is in docs/validation.md).
 #   cmake -DSAFIRE=<safire> -DSCENE=<wet scene.toml> -DWORK=<scratch directory> -P umf_test.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
