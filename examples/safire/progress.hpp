@@ -2,6 +2,7 @@
 // The progress line of a run, on stderr: simulated time, steps per second and an ETA, redrawn
 // at most every couple of seconds of wall time.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -24,7 +25,8 @@ public:
         const double wall = std::chrono::duration<double>(now - start_).count();
         const double rate = wall > 0.0 ? static_cast<double>(steps - steps_begin_) / wall : 0.0;
         const double done = (t - t_begin_) / (t_end_ - t_begin_);
-        const double eta = done > 0.0 ? wall * (1.0 - done) / done : 0.0;
+        // A run ends a rounding past t_end: no time left, not "-0 s".
+        const double eta = done > 0.0 ? wall * std::max(0.0, 1.0 - done) / done : 0.0;
         std::fprintf(stderr, "\r%s: t = %.4f / %.4f s, %.0f steps/s, ETA %.0f s   ", what_, t,
                      t_end_, rate, eta);
         std::fflush(stderr);
