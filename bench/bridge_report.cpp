@@ -175,8 +175,7 @@ int main(int argc, char** argv) {
                 Case c{v,
                        d * deg,
                        s.rupture_gap_hat(),
-                       cohesive::rupture_work_hat([&](double h) { return s.at_gap(h).force_hat; },
-                                                  s.rupture_gap_hat(), 1e-10),
+                       cohesive::rupture_work_hat(s, 1e-10),
                        {},
                        {}};
                 conv_rupture = std::max(conv_rupture,
@@ -194,6 +193,12 @@ int main(int argc, char** argv) {
             }
         std::fprintf(stderr, "exact %s done\n", cohesive::to_string(g));
     }
+
+    // Every model's errors against the grid, once per geometry (the tables and the chart use them).
+    std::map<BridgeGeometry, std::vector<Errors>> errors;
+    for (const auto g : {BridgeGeometry::sphere_sphere, BridgeGeometry::sphere_wall})
+        for (const auto& m : models)
+            errors[g].push_back(measure(m, g, grid[g]));
 
     // 2. Costs.
     bridge_models::register_all();
@@ -314,8 +319,9 @@ int main(int argc, char** argv) {
               "rupture-gap error RMS | work error max | work error RMS | cost (ns) | cost / "
               "mikami |\n"
               "|---|---|---|---|---|---|---|---|---|---|\n";
-        for (const auto& m : models) {
-            const Errors e = measure(m, g, grid[g]);
+        for (std::size_t i = 0; i < models.size(); ++i) {
+            const Model& m = models[i];
+            const Errors& e = errors[g][i];
             md << "| " << m.name << " | " << m.source << " | " << pct(e.force_max) << " | "
                << pct(e.force_rms) << " | " << pct(e.rupture_max) << " | " << pct(e.rupture_rms)
                << " | " << pct(e.work_max) << " | " << pct(e.work_rms) << " | "
@@ -324,9 +330,9 @@ int main(int argc, char** argv) {
         md << "| exact | LaplaceYoungSolver, solved per call | 0 | 0 | 0 | 0 | 0 | 0 | "
            << num(cost("exact", g), 3) << " | " << num(cost("exact", g) / base, 3) << " |\n\n"
            << "Where each model is worst:\n\n";
-        for (const auto& m : models) {
-            const Errors e = measure(m, g, grid[g]);
-            md << "- " << m.name << ": force " << pct(e.force_max) << " at " << e.force_where
+        for (std::size_t i = 0; i < models.size(); ++i) {
+            const Errors& e = errors[g][i];
+            md << "- " << models[i].name << ": force " << pct(e.force_max) << " at " << e.force_where
                << "; rupture gap " << pct(e.rupture_max) << " at " << e.rupture_where << "; work "
                << pct(e.work_max) << " at " << e.work_where << ".\n";
         }
@@ -399,8 +405,9 @@ int main(int argc, char** argv) {
     {
         std::ofstream dat(work + "/bridge_error_cost.dat");
         for (const auto g : {BridgeGeometry::sphere_sphere, BridgeGeometry::sphere_wall})
-            for (const auto& m : models) {
-                const Errors e = measure(m, g, grid[g]);
+            for (std::size_t i = 0; i < models.size(); ++i) {
+                const Model& m = models[i];
+                const Errors& e = errors[g][i];
                 dat << "\"" << m.name << "\" " << cost(m.name, g) << " "
                     << std::max(e.force_max, 1e-5) << " " << std::max(e.force_rms, 1e-5) << " "
                     << (g == BridgeGeometry::sphere_sphere ? 0 : 1) << "\n";

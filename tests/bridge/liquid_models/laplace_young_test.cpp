@@ -222,7 +222,7 @@ TEST_CASE("Exact bridge: the work to rupture is the surface energy it gains from
         for (const double theta : {0.0, 40 * deg}) {
             const LaplaceYoungSolver s(ss, v, theta);
             const double hc = s.rupture_gap_hat();
-            const double w = rupture_work_hat([&](double h) { return s.at_gap(h).force_hat; }, hc);
+            const double w = rupture_work_hat(s);
             const double gained = surface_energy(s, (1.0 - 1e-9) * hc) - surface_energy(s, 0.0);
             INFO("V^ = " << v << " theta = " << theta / deg);
             CHECK(w == Approx(gained / pi).epsilon(1e-7));
@@ -230,13 +230,9 @@ TEST_CASE("Exact bridge: the work to rupture is the surface energy it gains from
     // docs/validation.md (wet 2D bed, theta = 40 deg): at V^ = 1e-2, 40 deg takes 28 % off the
     // contact force but only 12 % off the work, its rupture gap being 1.36 times longer.
     const LaplaceYoungSolver flat(ss, 1e-2, 0.0), steep(ss, 1e-2, 40 * deg);
-    const auto work = [](const LaplaceYoungSolver& s) {
-        return rupture_work_hat([&](double h) { return s.at_gap(h).force_hat; },
-                                s.rupture_gap_hat());
-    };
     CHECK(steep.at_gap(0.0).force_hat / flat.at_gap(0.0).force_hat == Approx(0.719).margin(5e-4));
     CHECK(steep.rupture_gap_hat() / flat.rupture_gap_hat() == Approx(1.361).margin(5e-4));
-    CHECK(work(steep) / work(flat) == Approx(0.883).margin(5e-4));
+    CHECK(rupture_work_hat(steep) / rupture_work_hat(flat) == Approx(0.883).margin(5e-4));
 }
 
 TEST_CASE("Exact bridge: force and rupture gap converge (standard vs fine quadrature)",

@@ -13,11 +13,13 @@
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
+#include <concepts>
+
 namespace cohesive {
 
 // W^ of the force curve force_hat(h^) of a bridge that ruptures at h_c^ (adaptive
 // Gauss-Kronrod, relative tolerance `tolerance`).
-template <class ForceHat>
+template <std::invocable<double> ForceHat>
 double rupture_work_hat(const ForceHat& force_hat, double rupture_gap_hat,
                         double tolerance = 1e-10) {
     require_non_negative("rupture_gap_hat", rupture_gap_hat);
@@ -35,6 +37,18 @@ double rupture_work_hat(const M& model, BridgeGeometry g, double volume_hat, dou
     return rupture_work_hat(
         [&](double h) { return model.force_hat(g, volume_hat, contact_angle, h); },
         model.rupture_gap_hat(g, volume_hat, contact_angle), tolerance);
+}
+
+// W^ of one bridge family of fixed V^ and theta that knows its own force curve and rupture gap
+// (LaplaceYoungSolver: at_gap(h^).force_hat up to rupture_gap_hat()).
+template <class Family>
+    requires requires(const Family& f, double h) {
+        { f.at_gap(h).force_hat } -> std::convertible_to<double>;
+        { f.rupture_gap_hat() } -> std::convertible_to<double>;
+    }
+double rupture_work_hat(const Family& family, double tolerance = 1e-10) {
+    return rupture_work_hat([&](double h) { return family.at_gap(h).force_hat; },
+                            family.rupture_gap_hat(), tolerance);
 }
 
 } // namespace cohesive
