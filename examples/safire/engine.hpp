@@ -572,7 +572,8 @@ private:
     std::vector<PairOut> pair_out_;
     std::vector<WallOut> wall_out_;
     std::vector<std::uint32_t> pair_first_, j_first_, j_slots_, wall_first_;
-    // Liquid laws: per thread, the pair and wall slots whose bridge may form or rupture this step.
+    // Liquid laws: per thread, the pair and wall slots whose bridge may form or rupture this step
+    // (the top bit flags a candidate whose films are empty: forces_and_liquid_bridges).
     std::vector<std::vector<std::uint32_t>> pair_candidates_, wall_candidates_;
 
     [[no_unique_address]] Films films_ = dry_films();
@@ -853,6 +854,14 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
     // the films they share require, each followed by its force. A slot's force reads only its
     // own history, so this is the order "update every slot, then every force" to the bit, in
     // one pass over the slots instead of two.
+    // A candidate without a bridge whose films are empty cannot form one (an empty film gives
+    // nothing: liquid_bridge.hpp), so its update changes nothing. Films gain liquid only when a
+    // bridge ruptures, so such a candidate, flagged in the parallel pass, stays a no-op in the
+    // serial one until the first rupture; from then on its films are checked when its turn
+    // comes. The no-ops' forces are computed in a second parallel pass. Without that, a bed whose
+    // films are empty or spent (a wet scene settling dry: every touching pair a candidate)
+    // computes its contacts on one thread.
+    constexpr std::uint32_t filmless = std::uint32_t{1} << 31, slot = filmless - 1;
     const auto pair_may_change = [&](std::int64_t k) {
         const std::uint32_t i = pair_i(k), j = pair_j(k);
         const auto& bridge = std::get<part>(pair_history_[k].parts);
@@ -869,42 +878,92 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         const double margin = 1e-9 * r_[p];
         return bridge.bridged() ? gap >= bridge.rupture_gap - margin : gap <= margin;
     };
+    const auto pair_filmless = [&](std::int64_t k) {
+        return !bridged(pair_history_[k]) && films_.units(pair_i(k)) == 0 &&
+               films_.units(pair_j(k)) == 0;
+    };
+    const auto wall_filmless = [&](std::int64_t k) {
+        return !bridged(wall_history_[k]) && films_.units(wall_particle(k)) == 0;
+    };
     const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
+    if (pairs >= filmless || walls >= filmless)
+        throw run_error("more than 2^31 contact slots: the liquid bridges' candidate lists "
+                        "cannot index them");
     const int threads = parallel() ? omp_get_max_threads() : 1;
     pair_candidates_.resize(static_cast<std::size_t>(threads));
     wall_candidates_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
+        // Each thread fills a vector of its own, moved in and out of the shared list: the list's
+        // vector headers of two threads share a cache line, and a push_back into them makes
+        // the threads take it from each other (the wet 2D bed settled 1.25x slower).
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
-        auto &my_pairs = pair_candidates_[t], &my_walls = wall_candidates_[t];
+        std::vector<std::uint32_t> my_pairs = std::move(pair_candidates_[t]);
+        std::vector<std::uint32_t> my_walls = std::move(wall_candidates_[t]);
         my_pairs.clear();
         my_walls.clear();
         const auto [pair_begin, pair_end] = thread_range(pairs);
         for (std::int64_t k = pair_begin; k < pair_end; ++k) {
             if (pair_may_change(k))
-                my_pairs.push_back(static_cast<std::uint32_t>(k));
+                my_pairs.push_back(static_cast<std::uint32_t>(k) |
+                                   (pair_filmless(k) ? filmless : 0));
             else
                 pair_slot_force(k, dt, sintering);
         }
         const auto [wall_begin, wall_end] = thread_range(walls);
         for (std::int64_t k = wall_begin; k < wall_end; ++k) {
             if (wall_may_change(k))
-                my_walls.push_back(static_cast<std::uint32_t>(k));
+                my_walls.push_back(static_cast<std::uint32_t>(k) |
+                                   (wall_filmless(k) ? filmless : 0));
             else
                 wall_slot_force(k, dt);
         }
+        pair_candidates_[t] = std::move(my_pairs);
+        wall_candidates_[t] = std::move(my_walls);
     }
-    for (const auto& candidates : pair_candidates_)
-        for (const std::uint32_t k : candidates) {
+    // Serially, in slot order; a flagged candidate that has become able to form a bridge loses
+    // its flag and is updated here.
+    bool refilled = false; // has a rupture given liquid back in this pass?
+    const auto serial = [&](std::vector<std::vector<std::uint32_t>>& lists,
+                            const auto& still_filmless, const auto& update_and_force,
+                            const auto& is_bridged) {
+        for (auto& candidates : lists)
+            for (std::uint32_t& entry : candidates) {
+                const std::uint32_t k = entry & slot;
+                if ((entry & filmless) && (!refilled || still_filmless(k)))
+                    continue;
+                entry = k;
+                const bool was_bridged = is_bridged(k);
+                update_and_force(k);
+                refilled = refilled || (was_bridged && !is_bridged(k));
+            }
+    };
+    serial(
+        pair_candidates_, pair_filmless,
+        [&](std::uint32_t k) {
             particle_law_.update(pair_contact(k), pair_history_[k], films_, pair_i(k), pair_j(k));
             pair_slot_force(k, dt, sintering);
-        }
-    for (const auto& candidates : wall_candidates_)
-        for (const std::uint32_t k : candidates) {
+        },
+        [&](std::uint32_t k) { return bridged(pair_history_[k]); });
+    serial(
+        wall_candidates_, wall_filmless,
+        [&](std::uint32_t k) {
             wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
                              cohesive::LiquidFilms::no_particle);
             wall_slot_force(k, dt);
-        }
+        },
+        [&](std::uint32_t k) { return bridged(wall_history_[k]); });
+    // The flagged candidates left: their updates would have changed nothing; their forces now.
+#pragma omp parallel num_threads(threads)
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        for (const std::uint32_t entry : pair_candidates_[t])
+            if (entry & filmless)
+                pair_slot_force(entry & slot, dt, sintering);
+        for (const std::uint32_t entry : wall_candidates_[t])
+            if (entry & filmless)
+                wall_slot_force(entry & slot, dt);
+    }
 }
 
 template <int Dim, class Law>

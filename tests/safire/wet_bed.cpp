@@ -153,3 +153,56 @@ TEST_CASE("wetting a bed whose contacts hold bridges is refused") {
     CHECK_THROWS_WITH(e.wet(s.liquid.volume_hat, s.liquid.half_bridges),
                       Catch::Contains("already hold liquid bridges"));
 }
+
+TEST_CASE("a film that a rupture refills feeds a touching pair later in the same step") {
+    // The bridges' serial pass skips a candidate whose films were empty at the step's start
+    // until some bridge ruptures (engine.hpp, forces_and_liquid_bridges); from then on it must
+    // see the liquid given back, as updating every slot in order does. Four particles in a row,
+    // one drop per film (half_bridges = 1), indices chosen so that the slots run AB (0, 2),
+    // DC (1, 3), AC (2, 3): at the first step AB and DC take every drop, so AC stays dry. B
+    // then flies off; the step its bridge ruptures gives A its drop back, and AC (after AB in
+    // slot order) forms in that same step. A, C and D are heavy enough not to move.
+    const safire::Scene s = short_wet();
+    const auto laws = std::get<safire::LawPair<Law>>(safire::make_laws(s));
+    safire::EngineConfig<2> config;
+    config.lo = {0.0, 0.0};
+    config.hi = {0.02, 0.01};
+    config.step = s.step;
+    WetEngine e(laws.particle, laws.wall, config);
+    const double r = 5e-4, overlap = 1e-8, heavy = 1e9;
+    e.add_particle({0.004 + overlap, 0.005}, {0.0, 0.0}, r, 2650.0);    // 0: B
+    e.add_particle({0.007 - 2 * overlap, 0.005}, {0.0, 0.0}, r, heavy); // 1: D
+    e.add_particle({0.005, 0.005}, {0.0, 0.0}, r, heavy);               // 2: A
+    e.add_particle({0.006 - overlap, 0.005}, {0.0, 0.0}, r, heavy);     // 3: C
+    e.wet(s.liquid.volume_hat, 1);
+    e.step();
+    const auto slot_of = [&](std::uint32_t i, std::uint32_t j) {
+        for (std::size_t k = 0; k < e.pair_slots(); ++k)
+            if (e.pair_i(k) == i && e.pair_j(k) == j)
+                return k;
+        FAIL("no slot for (" << i << ", " << j << ")");
+        return std::size_t{0};
+    };
+    const auto bridged = [&](std::uint32_t i, std::uint32_t j) {
+        return std::get<2>(e.pair_history(slot_of(i, j)).parts).bridged();
+    };
+    REQUIRE(slot_of(0, 2) < slot_of(1, 3));
+    REQUIRE(slot_of(1, 3) < slot_of(2, 3));
+    REQUIRE(bridged(0, 2));
+    REQUIRE(bridged(1, 3));
+    REQUIRE_FALSE(bridged(2, 3));
+    for (std::size_t p = 0; p < e.size(); ++p)
+        REQUIRE(e.films().units(p) == 0);
+    e.set_velocity(0, {-0.5, 0.0}); // B leaves A
+    int steps = 0;
+    while (bridged(0, 2) && steps < 1000) {
+        e.step();
+        ++steps;
+        if (bridged(0, 2))
+            CHECK_FALSE(bridged(2, 3));
+    }
+    INFO("B's bridge ruptured after " << steps << " steps");
+    REQUIRE_FALSE(bridged(0, 2));
+    CHECK(bridged(2, 3));
+    CHECK(e.films().units(2) == 0); // A's returned drop went into the new bridge
+}
