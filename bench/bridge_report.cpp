@@ -172,12 +172,8 @@ int main(int argc, char** argv) {
             for (double d = 0.0; d <= max_angle_deg + 1e-9; d += 10.0) {
                 const cohesive::LaplaceYoungSolver s(g, v, d * deg);
                 const cohesive::LaplaceYoungSolver fine(g, v, d * deg, cohesive::Quadrature::fine);
-                Case c{v,
-                       d * deg,
-                       s.rupture_gap_hat(),
-                       cohesive::rupture_work_hat(s, 1e-10),
-                       {},
-                       {}};
+                Case c{v,  d * deg, s.rupture_gap_hat(), cohesive::rupture_work_hat(s, 1e-10),
+                       {}, {}};
                 conv_rupture = std::max(conv_rupture,
                                         std::abs(c.rupture_gap_hat / fine.rupture_gap_hat() - 1));
                 for (int k = 0; k < 20; ++k) {
@@ -332,9 +328,10 @@ int main(int argc, char** argv) {
            << "Where each model is worst:\n\n";
         for (std::size_t i = 0; i < models.size(); ++i) {
             const Errors& e = errors[g][i];
-            md << "- " << models[i].name << ": force " << pct(e.force_max) << " at " << e.force_where
-               << "; rupture gap " << pct(e.rupture_max) << " at " << e.rupture_where << "; work "
-               << pct(e.work_max) << " at " << e.work_where << ".\n";
+            md << "- " << models[i].name << ": force " << pct(e.force_max) << " at "
+               << e.force_where << "; rupture gap " << pct(e.rupture_max) << " at "
+               << e.rupture_where << "; work " << pct(e.work_max) << " at " << e.work_where
+               << ".\n";
         }
         md << "\n";
     }
