@@ -26,6 +26,14 @@
 #   rise_umf `safire umf --json` with u0 raised from zero over 0.4 s, held at 1.2 m/s to 1.0 s
 #            (UMF_HOLD, the rise included) and decreased to zero over UMF_RAMP (default 1.5 s),
 #            into rise_umf/: the bed slugs before the ramp, as it does in rise
+#   wet_settle `safire settle` of the thesis' wet bed A (3.4.5, Fig. 3.38: water of V^ = 1e-3,
+#            Table 3.6's 0.073 N/m; theta = 0, the exact bridge's table, 12 half bridges per film
+#            (0.054 wt%: the thesis' 0.05 wt%), wet walls) into wet/settled.bed: it settles dry
+#            as the dry bed does (its films are filled when a run starts), but its state file
+#            names the wet law
+#   wet      `safire run` of that bed as the run stage, into wet/: the wet twin of run, for
+#            Table 3.7's wet/dry cost
+#   wet_rise the same wet bed as the rise stage, into wet_rise/: the wet twin of rise
 # Everything goes to build/beda-out/bed_a/ (the scene's output directory, relative to the
 # repository root); each command's JSON to <stage>.json beside it, its progress to <stage>.err.
 # THREADS threads (default 2), nice 10 (OpenMP's default wait policy since day 6). The runs
@@ -39,7 +47,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${1:-$root/build/beda}" && pwd)
 shift || true
-stages=${*:-settle packing run perf nozzles tall rise umf}
+stages=${*:-settle packing run perf nozzles tall rise umf wet_settle wet wet_rise}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
@@ -50,6 +58,11 @@ threads=${THREADS:-2}
 export OMP_NUM_THREADS=$threads
 cd "$root"
 mkdir -p "$out"
+
+# The thesis' wet bed A, as a sed script that adds the liquid to the scene's [contact] table.
+wet_contact='s|^friction = 0.3 *$|friction = 0.3\n\n[contact.liquid]\nmodel = "table"\nvolume_hat = 1.0e-3\ncontact_angle = 0.0\nsurface_tension = 0.073\nhalf_bridges = 12\nwalls = "wet"|'
+rise_gas="s|^step_ratio = 10|step_ratio = 10\nstart_up_time = ${RISE_TIME:-0.4} # s|"
+rise_umf="s|^hold = 0.1 |hold = ${RISE_TIME:-0.4} |"
 
 # `safire COMMAND SCENE ARGS...` timed; JSON to $out/STAGE.json, progress and time to STAGE.err.
 job() {
@@ -98,10 +111,20 @@ for stage in $stages; do
         mkdir -p "$out/rise"
         cp "$out/settled.bed" "$out/rise/"
         sed -e "s|^directory = .*|directory = \"$out/rise\"|" \
-            -e "s|^step_ratio = 10|step_ratio = 10\nstart_up_time = ${RISE_TIME:-0.4} # s|" \
-            -e "s|^hold = 0.1 |hold = ${RISE_TIME:-0.4} |" \
-            "$scene" > "$out/rise/scene.toml"
+            -e "$rise_gas" -e "$rise_umf" "$scene" > "$out/rise/scene.toml"
         job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-1.5}" ;;
+    wet_settle)
+        mkdir -p "$out/wet"
+        sed -e "s|^directory = .*|directory = \"$out/wet\"|" -e "$wet_contact" "$scene" \
+            > "$out/wet/scene.toml"
+        job wet_settle settle "$out/wet/scene.toml" ;;
+    wet) job wet run "$out/wet/scene.toml" --duration "$duration" ;;
+    wet_rise)
+        mkdir -p "$out/wet_rise"
+        cp "$out/wet/settled.bed" "$out/wet_rise/"
+        sed -e "s|^directory = .*|directory = \"$out/wet_rise\"|" -e "$wet_contact" \
+            -e "$rise_gas" -e "$rise_umf" "$scene" > "$out/wet_rise/scene.toml"
+        job wet_rise run "$out/wet_rise/scene.toml" --duration "${RISE_DURATION:-1.5}" ;;
     umf) job umf umf "$scene" ;;
     rise_umf)
         mkdir -p "$out/rise_umf"
