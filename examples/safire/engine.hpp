@@ -21,8 +21,9 @@
 //     at a rebuild is updated once more (its gap is beyond reach >= h_c: its bridge ruptures and
 //     the liquid returns);
 //   - solid: while a temperature is set (set_temperature), each pair's necks are updated right
-//     after its force in step 3 (each slot touches only its own history). Walls do not sinter:
-//     the thesis' necks form "between any contacting particles" (Mikami 1998, 3.5.1, item 2).
+//     after its force in step 3 (each slot touches only its own history). Walls sinter only
+//     when EngineConfig::sintering_walls says so: the thesis' necks form "between any
+//     contacting particles" (Mikami 1998, 3.5.1, item 2), and says nothing of its walls.
 //
 // Coupling: external_forces() (drag + pressure gradient, N per particle) is added to every
 // particle at both half kicks of each step until it is overwritten.
@@ -80,6 +81,10 @@ struct EngineConfig {
     // Renumbering changes a particle's index, not its motion: ids() keeps the index it was
     // added with.
     int sort_every = 0;
+    // Solid laws: necks grow at sphere-wall contacts too (a hot steel plate and steel shot),
+    // with the wall law's necks (Kuczynski's sphere-plate geometry); false: only between
+    // particles, as the thesis names them (Mikami 1998, 3.5.1, item 2).
+    bool sintering_walls = false;
 };
 
 // The box [lo, hi] with a wall on every face: x is the width, the last axis points up; the
@@ -519,7 +524,8 @@ private:
     // flattened so that everything it calls is inlined (core/inline.hpp).
     COHESIVE_FLATTEN void pair_slot_force(std::int64_t k, double dt,
                                           const cohesive::SinteringStep& sintering);
-    COHESIVE_FLATTEN void wall_slot_force(std::int64_t k, double dt);
+    COHESIVE_FLATTEN void wall_slot_force(std::int64_t k, double dt,
+                                          const cohesive::SinteringStep& sintering);
     // Liquid laws: every slot's force, with the bridges that form or rupture updated first,
     // serially in slot order (see the top).
     void forces_and_liquid_bridges(double dt,
@@ -805,7 +811,7 @@ void Engine<Dim, Law>::compute_forces() {
                 pair_slot_force(k, dt, sintering);
 #pragma omp for schedule(static)
             for (std::int64_t k = 0; k < walls; ++k)
-                wall_slot_force(k, dt);
+                wall_slot_force(k, dt, sintering);
         }
     }
 }
@@ -832,7 +838,8 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
+void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
+                                       const cohesive::SinteringStep& sintering) {
     const auto c = wall_contact(k);
     if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
         wall_history_[k] = History{};
@@ -840,6 +847,9 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt) {
         return;
     }
     const auto out = wall_law_.interact(c, wall_history_[k], dt);
+    if constexpr (solid)
+        if (sintering.temperature > 0.0 && config_.sintering_walls)
+            wall_law_.update(c, wall_history_[k], sintering, out);
     wall_out_[k] = WallOut{out.force, out.torque_i};
 }
 
@@ -916,7 +926,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
                 my_walls.push_back(static_cast<std::uint32_t>(k) |
                                    (wall_filmless(k) ? filmless : 0));
             else
-                wall_slot_force(k, dt);
+                wall_slot_force(k, dt, sintering);
         }
         pair_candidates_[t] = std::move(my_pairs);
         wall_candidates_[t] = std::move(my_walls);
@@ -950,7 +960,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         [&](std::uint32_t k) {
             wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
                              cohesive::LiquidFilms::no_particle);
-            wall_slot_force(k, dt);
+            wall_slot_force(k, dt, sintering);
         },
         [&](std::uint32_t k) { return bridged(wall_history_[k]); });
     // The flagged candidates left: their updates would have changed nothing; their forces now.
@@ -962,7 +972,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
                 pair_slot_force(entry & slot, dt, sintering);
         for (const std::uint32_t entry : wall_candidates_[t])
             if (entry & filmless)
-                wall_slot_force(entry & slot, dt);
+                wall_slot_force(entry & slot, dt, sintering);
     }
 }
 
@@ -1037,6 +1047,10 @@ std::vector<double> Engine<Dim, Law>::largest_neck_radius() const requires solid
         const double neck = std::get<part>(pair_history_[k].parts).neck_radius;
         x[pair_i(k)] = std::max(x[pair_i(k)], neck);
         x[pair_j(k)] = std::max(x[pair_j(k)], neck);
+    }
+    for (std::size_t k = 0; k < wall_slots(); ++k) {
+        const double neck = std::get<part>(wall_history_[k].parts).neck_radius;
+        x[wall_particle(k)] = std::max(x[wall_particle(k)], neck);
     }
     return x;
 }

@@ -36,6 +36,7 @@ EngineConfig<Dim> make_config(const Scene& s) {
     c.step = s.step;
     c.skin = s.skin_fraction * s.diameter;
     c.sort_every = s.sort_every;
+    c.sintering_walls = s.bridge == BridgeKind::solid && s.sintering.walls;
     return c;
 }
 

@@ -72,7 +72,8 @@ void read_bridges(const TableReader& contact, const std::filesystem::path& file,
         s.bridge = BridgeKind::solid;
         TableReader t(sintering, "contact.sintering", file,
                       {"material", "temperature", "start", "normal_strength", "shear_strength",
-                       "asperities", "asperity_radius", "collision_time", "bond_friction"});
+                       "asperities", "asperity_radius", "collision_time", "bond_friction",
+                       "walls"});
         t.choice("material", "iron", {"iron"});
         s.sintering.temperature = t.number("temperature", std::nullopt, 0.0, inf, true, "K");
         s.sintering.start = t.number("start", 0.0, 0.0, inf, false, "s");
@@ -85,6 +86,7 @@ void read_bridges(const TableReader& contact, const std::filesystem::path& file,
         s.sintering.asperity_radius = t.number("asperity_radius", 10e-6, 0.0, inf, true, "m");
         s.sintering.real_collision_time =
             t.choice("collision_time", "real", {"real", "dem"}) == "real";
+        s.sintering.walls = t.choice("walls", "inert", {"inert", "sinter"}) == "sinter";
     }
 }
 

@@ -45,6 +45,7 @@ struct SinteringSettings {
     double asperity_radius = 10e-6;  // curvature radius of an asperity (m)
     bool real_collision_time = true; // credit collisions with the real modulus' duration
     double bond_friction = 0.0;      // mu: shear a neck carries without load (0: Eq. 3.28 as is)
+    bool walls = false;              // walls and distributor sinter to the particles too
 };
 
 struct Scene {

@@ -219,6 +219,8 @@ TEST_CASE("every key of contact.sintering is validated, naming key and value") {
     CHECK(s.sintering.temperature == 1273.0);
     CHECK(s.sintering.normal_strength == cohesive::iron_neck_strength);
     CHECK(s.sintering.asperities == 9);
+    CHECK_FALSE(s.sintering.walls);
+    CHECK(with(hot + "walls = \"sinter\"\n").sintering.walls);
     const auto bad = [&](const std::string& line) {
         return with(hot + line + "\n");
     };
@@ -245,6 +247,9 @@ TEST_CASE("every key of contact.sintering is validated, naming key and value") {
                           Catch::Contains("\"dem\""));
     CHECK_THROWS_WITH(bad("bond_friction = -0.1"),
                       Catch::Contains("contact.sintering.bond_friction = -0.1"));
+    CHECK_THROWS_WITH(bad("walls = \"wet\""),
+                      Catch::Contains("contact.sintering.walls = \"wet\"") &&
+                          Catch::Contains("\"sinter\""));
     CHECK_THROWS_WITH(bad("heat = 1"), Catch::Contains("unknown key 'contact.sintering.heat'"));
 }
 

@@ -101,3 +101,75 @@ TEST_CASE("necks grow only at contacts that touched, monotonically, as Kuczynski
     CHECK(enduring > 20);
     CHECK(enduring_ok == enduring);
 }
+
+TEST_CASE("with sintering walls a particle resting on the distributor grows a sphere-plate neck "
+          "that holds up to its strength") {
+    // One steel shot at rest on a hot plate (short_solid's Table 3.8 parameters, walls =
+    // "sinter"): its neck follows Kuczynski's closed form x^7 = C(T) a^3 t with the asperity's
+    // a (Eq. 2.15 integrated at constant T; a contact that formed without approach sinters in
+    // real time), then holds a pull below the necks' tensile strength sigma_n n pi x^2
+    // (Eqs. 2.19, 3.27) and breaks under one above it. With inert walls there is no neck, and
+    // the same small pull lifts the particle off.
+    safire::Scene s = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
+                                         "examples/safire/scenes/short_solid.toml");
+    const double r = 0.5 * s.diameter, m = s.particle_mass(), weight = m * s.gravity;
+    const double hot_time = 0.01; // s
+    const auto hot_particle = [&](bool sintering_walls) {
+        s.sintering.walls = sintering_walls;
+        const auto laws = std::get<safire::LawPair<safire::SolidLaw>>(safire::make_laws(s));
+        auto config = safire::make_config<2>(s);
+        REQUIRE(config.sintering_walls == sintering_walls);
+        // Only the plate: the box reaches below it, so that the particle may start pressed in.
+        config.lo = {0.0, -r};
+        cohesive::Wall<2> plate;
+        plate.point = {0.0, 0.0};
+        plate.normal = {0.0, 1.0};
+        config.walls = {plate};
+        SolidEngine e(laws.particle, laws.wall, config);
+        // At rest with its weight's overlap: the contact forms without approach.
+        e.add_particle({0.5 * s.width, r - weight / s.stiffness}, {0.0, 0.0}, r, s.density);
+        e.set_temperature(s.sintering.temperature, 0.0);
+        while (e.time() < hot_time)
+            e.step();
+        return e;
+    };
+    const auto neck = [](const SolidEngine& e) {
+        REQUIRE(e.wall_slots() == 1);
+        return std::get<2>(e.wall_history(0).parts).neck_radius;
+    };
+    // The largest gap to the plate over `steps` steps of an upward pull (N) on the particle.
+    const auto highest_gap_under_pull = [&](SolidEngine e, double pull, long steps) {
+        e.external_forces()[0] = {0.0, pull};
+        double highest = -r;
+        for (long k = 0; k < steps; ++k) {
+            e.step();
+            highest = std::max(highest, e.positions()[0].y() - r);
+        }
+        return highest;
+    };
+
+    SolidEngine hot = hot_particle(true);
+    const cohesive::SurfaceDiffusion growth{cohesive::iron()};
+    const double a = s.sintering.asperity_radius, t = hot.time();
+    const double t_soft = M_PI * std::sqrt(m / s.stiffness); // a sphere on a wall: m* = m
+    const double x = neck(hot);
+    CHECK(x <= cohesive::neck_radius(growth, a, s.sintering.temperature, t) * (1.0 + 1e-9));
+    CHECK(x >=
+          cohesive::neck_radius(growth, a, s.sintering.temperature, t - t_soft) * (1.0 - 1e-9));
+    const double strength = s.sintering.normal_strength * s.sintering.asperities * M_PI * x * x;
+    REQUIRE(strength > 20.0 * weight); // the pulls below are far from the weight
+
+    // Held: the contact's spring in compression and the bond's in tension are one spring of
+    // k_n = k_b, so a pull applied at once swings the particle from the weight's overlap to at
+    // most (2 pull - weight) / k_b above the plate; a broken bond, or none, lets it fly (the
+    // pull is many weights: over 2 ms it rises by radii).
+    const double pull = 0.3 * strength;
+    const double held = highest_gap_under_pull(hot, pull, 2000);
+    CHECK(held > 0.0);
+    CHECK(held <= (2.0 * pull - weight) / s.stiffness * (1.0 + 1e-6));
+    CHECK(highest_gap_under_pull(hot, 2.0 * strength, 2000) > r);
+
+    SolidEngine inert = hot_particle(false);
+    CHECK(neck(inert) == 0.0);
+    CHECK(highest_gap_under_pull(inert, pull, 2000) > r);
+}
