@@ -23,7 +23,8 @@
 //   - solid: while a temperature is set (set_temperature), each pair's necks are updated right
 //     after its force in step 3 (each slot touches only its own history). Walls sinter only
 //     when EngineConfig::sintering_walls says so: the thesis' necks form "between any
-//     contacting particles" (Mikami 1998, 3.5.1, item 2), and says nothing of its walls.
+//     contacting particles" (Mikami 1998, 3.5.1, item 2), and says nothing of its walls; and
+//     not over the walls' openings (the plate's orifices: EngineConfig::wall_openings).
 //
 // Coupling: external_forces() (drag + pressure gradient, N per particle) is added to every
 // particle at both half kicks of each step until it is overwritten.
@@ -62,6 +63,23 @@ inline ThreadRange thread_range(std::int64_t n) {
     return {n * t / nt, n * (t + 1) / nt};
 }
 
+// A hole in a wall: a slot (2D) or square (3D) of side `width` (m) centred at `center`, a point
+// on the wall's plane; the distributor's gas orifices. Particles still rest on it (the thesis'
+// plate is flat where its nozzles open), but a sintering wall grows no neck where a particle's
+// centre lies over it: there is no plate metal there.
+template <int Dim>
+struct WallOpening {
+    std::size_t wall = 0; // index into EngineConfig::walls
+    cohesive::Vec<Dim> center = cohesive::Vec<Dim>::Zero();
+    double width = 0.0;
+
+    // Whether the point x lies over the opening of the wall with the given unit normal.
+    bool covers(const cohesive::Vec<Dim>& x, const cohesive::Vec<Dim>& normal) const {
+        const cohesive::Vec<Dim> d = x - center;
+        return (d - d.dot(normal) * normal).cwiseAbs().maxCoeff() <= 0.5 * width;
+    }
+};
+
 // The box, its walls and the integration settings of an engine.
 template <int Dim>
 struct EngineConfig {
@@ -85,11 +103,14 @@ struct EngineConfig {
     // with the wall law's necks (Kuczynski's sphere-plate geometry); false: only between
     // particles, as the thesis names them (Mikami 1998, 3.5.1, item 2).
     bool sintering_walls = false;
+    // With sintering_walls: the holes in the walls, where no neck grows (a neck carried over
+    // one still breaks when overloaded). A fluidized bed sets its plate's orifices.
+    std::vector<WallOpening<Dim>> wall_openings;
 };
 
 // The box [lo, hi] with a wall on every face: x is the width, the last axis points up; the
-// bottom face is the distributor plate. A 2D bed's frictionless front and back walls only push
-// along the axis the particles never move on, so they are left out.
+// bottom face (wall distributor_wall<Dim>) is the distributor plate. A 2D bed's frictionless front
+// and back walls only push along the axis the particles never move on, so they are left out.
 template <int Dim>
 std::vector<cohesive::Wall<Dim>> box_walls(const cohesive::Vec<Dim>& lo,
                                            const cohesive::Vec<Dim>& hi) {
@@ -105,6 +126,9 @@ std::vector<cohesive::Wall<Dim>> box_walls(const cohesive::Vec<Dim>& lo,
     }
     return walls;
 }
+// The index of box_walls' distributor plate (the low face of the vertical axis).
+template <int Dim>
+inline constexpr std::size_t distributor_wall = 2 * (Dim - 1);
 
 template <int Dim, class Law>
 class Engine {
@@ -176,6 +200,15 @@ public:
     // From how many particles on the loops run on all threads (EngineConfig).
     void set_parallel_threshold(std::int64_t particles) { config_.parallel_threshold = particles; }
     void set_gravity(const Vec& g) { config_.gravity = g; }
+    // EngineConfig::wall_openings; throws run_error for a wall it does not have or a width that
+    // is not positive.
+    void set_wall_openings(std::vector<WallOpening<Dim>> openings) {
+        for (const auto& o : openings)
+            if (o.wall >= config_.walls.size() || !(o.width > 0.0 && std::isfinite(o.width)))
+                throw run_error("a wall opening needs one of the engine's walls and a finite "
+                                "width > 0");
+        config_.wall_openings = std::move(openings);
+    }
     void set_velocity(std::size_t p, const Vec& v) { v_[p] = v; }
 
     // ---- contacts -----------------------------------------------------------------------
@@ -803,6 +836,8 @@ void Engine<Dim, Law>::compute_forces() {
     if constexpr (liquid) {
         forces_and_liquid_bridges(dt, sintering);
     } else {
+        const cohesive::SinteringStep wall_sintering =
+            config_.sintering_walls ? sintering : cohesive::SinteringStep{dt, 0.0, 0.0};
         const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
 #pragma omp parallel if (parallel())
         {
@@ -811,7 +846,7 @@ void Engine<Dim, Law>::compute_forces() {
                 pair_slot_force(k, dt, sintering);
 #pragma omp for schedule(static)
             for (std::int64_t k = 0; k < walls; ++k)
-                wall_slot_force(k, dt, sintering);
+                wall_slot_force(k, dt, wall_sintering);
         }
     }
 }
@@ -848,8 +883,16 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
     }
     const auto out = wall_law_.interact(c, wall_history_[k], dt);
     if constexpr (solid)
-        if (sintering.temperature > 0.0 && config_.sintering_walls)
-            wall_law_.update(c, wall_history_[k], sintering, out);
+        if (sintering.temperature > 0.0) {
+            // Over an opening the neck does not grow, but is still checked and broken.
+            const bool open = std::ranges::any_of(config_.wall_openings, [&](const auto& o) {
+                return o.wall == wall_index(k) &&
+                       o.covers(x_[wall_particle(k)], config_.walls[o.wall].normal);
+            });
+            wall_law_.update(
+                c, wall_history_[k],
+                open ? cohesive::SinteringStep{dt, sintering.temperature, 0.0} : sintering, out);
+        }
     wall_out_[k] = WallOut{out.force, out.torque_i};
 }
 

@@ -17,6 +17,8 @@
 #include <filesystem>
 #include <random>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -114,7 +116,8 @@ TEST_CASE("with sintering walls a particle resting on the distributor grows a sp
                                          "examples/safire/scenes/short_solid.toml");
     const double r = 0.5 * s.diameter, m = s.particle_mass(), weight = m * s.gravity;
     const double hot_time = 0.01; // s
-    const auto hot_particle = [&](bool sintering_walls) {
+    const auto hot_particle = [&](bool sintering_walls,
+                                  std::vector<safire::WallOpening<2>> openings = {}) {
         s.sintering.walls = sintering_walls;
         const auto laws = std::get<safire::LawPair<safire::SolidLaw>>(safire::make_laws(s));
         auto config = safire::make_config<2>(s);
@@ -126,6 +129,7 @@ TEST_CASE("with sintering walls a particle resting on the distributor grows a sp
         plate.normal = {0.0, 1.0};
         config.walls = {plate};
         SolidEngine e(laws.particle, laws.wall, config);
+        e.set_wall_openings(std::move(openings));
         // At rest with its weight's overlap: the contact forms without approach.
         e.add_particle({0.5 * s.width, r - weight / s.stiffness}, {0.0, 0.0}, r, s.density);
         e.set_temperature(s.sintering.temperature, 0.0);
@@ -172,4 +176,29 @@ TEST_CASE("with sintering walls a particle resting on the distributor grows a sp
     SolidEngine inert = hot_particle(false);
     CHECK(neck(inert) == 0.0);
     CHECK(highest_gap_under_pull(inert, pull, 2000) > r);
+
+    // An orifice of the plate under the grown neck (EngineConfig::wall_openings): the neck
+    // grows no more, but still holds and still breaks, as above.
+    SolidEngine over_hole = hot;
+    const double centre = 0.5 * s.width, half = 0.5 * s.diameter;
+    over_hole.set_wall_openings({{0, {centre + 0.9 * half, 0.0}, s.diameter}});
+    const double before = neck(over_hole);
+    while (over_hole.time() < 2.0 * hot_time)
+        over_hole.step();
+    CHECK(neck(over_hole) == before);
+    CHECK(highest_gap_under_pull(over_hole, pull, 2000) <=
+          (2.0 * pull - weight) / s.stiffness * (1.0 + 1e-6));
+    CHECK(highest_gap_under_pull(over_hole, 2.0 * strength, 2000) > r);
+    // An opening beside the particle changes nothing.
+    SolidEngine beside = hot;
+    beside.set_wall_openings({{0, {centre + 1.1 * half, 0.0}, s.diameter}});
+    while (beside.time() < 2.0 * hot_time)
+        beside.step();
+    CHECK(neck(beside) > before);
+    // A particle that settles over an orifice grows no neck at all.
+    CHECK(neck(hot_particle(true, {{0, {centre, 0.0}, s.diameter}})) == 0.0);
+    // Openings of a wall the engine does not have, or of no width, are refused.
+    CHECK_THROWS_AS(over_hole.set_wall_openings({{1, {centre, 0.0}, s.diameter}}),
+                    safire::run_error);
+    CHECK_THROWS_AS(over_hole.set_wall_openings({{0, {centre, 0.0}, 0.0}}), safire::run_error);
 }

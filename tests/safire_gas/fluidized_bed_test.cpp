@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace safire;
@@ -204,4 +206,37 @@ TEST_CASE("a gas checkpoint continues the bed bit for bit and only with its own 
         });
     });
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a fluidized bed gives its engine the plate's orifices, where walls grow no neck") {
+    // Two nozzles and the pulse's central jet (EngineConfig::wall_openings): each a slot of its
+    // own width in the distributor plate, at the centre the inflow plan gives it.
+    const Scene scene =
+        parse_scene(small_bed(10, "inlet = \"nozzles\"\nnozzle_count = 2\nnozzle_width = 3.6e-3\n"
+                                  "superficial_velocity = 0.9\n[gas.pulse]\nvelocity = 10.0\n"
+                                  "period = 0.5\nduration = 0.1\nwidth = 7.2e-3\n"));
+    const GasScene g = read_gas_scene(scene);
+    with_engine(scene, [&](auto& engine) {
+        if constexpr (std::decay_t<decltype(engine)>::dimension == 2) {
+            REQUIRE(engine.config().wall_openings.empty());
+            with_drag(g, [&](auto drag) {
+                FluidizedBed bed(engine, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+                const auto& openings = engine.config().wall_openings;
+                REQUIRE(openings.size() == 3);
+                const double w = scene.width;
+                const std::vector<std::pair<double, double>> expected{
+                    {0.25 * w, 3.6e-3}, {0.75 * w, 3.6e-3}, {0.5 * w, 7.2e-3}};
+                for (std::size_t k = 0; k < 3; ++k) {
+                    CHECK(openings[k].wall == distributor_wall<2>);
+                    CHECK(openings[k].center.x() == Approx(expected[k].first));
+                    CHECK(openings[k].width == expected[k].second);
+                }
+                // The plate's normal is the vertical, so an opening covers the column above it.
+                const auto& plate = engine.config().walls[distributor_wall<2>];
+                CHECK(plate.normal == cohesive::Vec<2>::UnitY());
+                CHECK(openings[0].covers({0.25 * w + 1.7e-3, 0.05}, plate.normal));
+                CHECK_FALSE(openings[0].covers({0.25 * w + 1.9e-3, 0.0}, plate.normal));
+            });
+        }
+    });
 }

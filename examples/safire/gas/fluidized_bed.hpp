@@ -13,6 +13,7 @@
 //     step_ratio * dt, as holding the forces over the step already is (docs/validation.md,
 //     safire-gas, compares the orders). The results do not depend on the thread count.
 
+#include "../engine.hpp"
 #include "../scene.hpp"
 #include "coupling.hpp"
 #include "gas_scene.hpp"
@@ -57,6 +58,22 @@ double bed_weight_per_area(const E& engine, double gas_density, double gravity, 
     return w * gravity / plate_area;
 }
 
+// The plate's orifices (its nozzles and pulse openings) as openings of the engine's distributor
+// wall (box_walls): a sintering plate grows no neck over them (EngineConfig::wall_openings).
+template <int Dim>
+std::vector<WallOpening<Dim>> plate_openings(const InflowPlan<Dim>& plan,
+                                             const cohesive::Wall<Dim>& plate) {
+    std::vector<WallOpening<Dim>> openings;
+    for (const auto* list : {&plan.nozzles, &plan.pulse})
+        for (const auto& o : *list) {
+            WallOpening<Dim> hole{distributor_wall<Dim>, plate.point, o.width};
+            for (int a = 0; a < Dim - 1; ++a)
+                hole.center[a] = o.center[static_cast<std::size_t>(a)];
+            openings.push_back(hole);
+        }
+    return openings;
+}
+
 template <class E, class Drag>
 class FluidizedBed {
 public:
@@ -71,6 +88,8 @@ public:
                     Inflow<Dim>(g.grid<Dim>(scene), g.inflow_plan<Dim>(scene, inlet)),
                     std::move(drag), CouplingSettings{g.min_voidage, scene.gravity}) {
         coupling_.check_particles(engine_.radii());
+        engine_.set_wall_openings(plate_openings<Dim>(
+            coupling_.inflow().plan(), engine_.config().walls.at(distributor_wall<Dim>)));
     }
 
     // One gas step and step_ratio particle steps.
