@@ -4,8 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace safire;
 
@@ -39,6 +42,44 @@ TEST_CASE("[gas]: the thesis' 2D bed reads as Table 3.1 says") {
     const auto plan = gas::read_gas_scene(s).inflow_plan<2>(s, {1.2});
     REQUIRE(plan.nozzles.size() == 6);
     CHECK(plan.nozzles[0].center[0] == Approx(0.154 / 12));
+}
+
+TEST_CASE("[gas]: nozzle_placement = \"cells\" moves each nozzle onto the cell it falls in") {
+    // Table 3.1's 41 cells and six nozzles of 3.7 mm: evenly spaced, a nozzle's centre lies at
+    // (k + 1/2) 41/6 cells, between two cells' centres, and it feeds both; on cells, each feeds
+    // the one cell that holds its centre (the thesis' cell flags, 3.2.3), all of u0 together.
+    const std::string table = "[gas]\ncells = [41, 105]\ninlet = \"nozzles\"\nnozzle_count = 6\n"
+                              "nozzle_width = 3.7e-3\nsuperficial_velocity = 1.2\n";
+    const auto even = scene_with_gas(table);
+    const auto cells = scene_with_gas(table + "nozzle_placement = \"cells\"\n");
+    const double dx = 0.154 / 41;
+    const auto fed_cells = [](const Scene& s) {
+        const auto g = gas::read_gas_scene(s);
+        const gas::Inflow<2> inflow(g.grid<2>(s), g.inflow_plan<2>(s, {1.2}));
+        std::vector<double> flux;
+        inflow.fill(0.0, flux);
+        std::vector<std::size_t> fed;
+        for (std::size_t k = 0; k < flux.size(); ++k)
+            if (flux[k] > 0.0)
+                fed.push_back(k);
+        CHECK(inflow.superficial_velocity(0.0) == Approx(1.2));
+        return std::pair{g.inflow_plan<2>(s, {1.2}), fed};
+    };
+    const auto [even_plan, even_fed] = fed_cells(even);
+    const auto [plan, fed] = fed_cells(cells);
+    CHECK(even_fed.size() == 12);
+    REQUIRE(plan.nozzles.size() == 6);
+    const std::vector<std::size_t> expected{3, 10, 17, 23, 30, 37};
+    CHECK(fed == expected);
+    for (std::size_t k = 0; k < 6; ++k) {
+        CHECK(plan.nozzles[k].center[0] == Approx((expected[k] + 0.5) * dx));
+        CHECK(std::floor(even_plan.nozzles[k].center[0] / dx) == expected[k]);
+    }
+    CHECK_THROWS_WITH(gas::read_gas_scene(scene_with_gas(table + "nozzle_placement = \"odd\"\n")),
+                      Catch::Contains("gas.nozzle_placement = \"odd\""));
+    CHECK_THROWS_WITH(gas::read_gas_scene(scene_with_gas(
+                          "[gas]\ncells = [41, 105]\nnozzle_placement = \"cells\"\n")),
+                      Catch::Contains("gas.nozzle_placement"));
 }
 
 TEST_CASE("[gas]: bad tables are refused with the key named") {

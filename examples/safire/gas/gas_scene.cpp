@@ -25,7 +25,7 @@ GasScene read_gas_scene(const Scene& scene) {
     // clang-format off
     const TableReader k(&*scene.gas, "gas", file,
                         {"cells", "depth", "density", "viscosity", "drag", "inlet",
-                         "superficial_velocity", "nozzle_count", "nozzle_width",
+                         "superficial_velocity", "nozzle_count", "nozzle_width", "nozzle_placement",
                          "background_velocity", "step_ratio", "coupling", "start_up_time",
                          "min_voidage", "max_iterations", "tolerance", "pressure_relaxation",
                          "velocity_relaxation", "pulse", "umf"});
@@ -75,8 +75,10 @@ GasScene read_gas_scene(const Scene& scene) {
         g.nozzle_width = k.number("nozzle_width", scene.width / g.cells[0], 0.0,
                                   scene.width / g.nozzle_count, true, "m");
         g.background_velocity = k.number("background_velocity", 0.0, 0.0, 100.0, false, "m/s");
+        g.nozzles_on_cells = k.choice("nozzle_placement", "even", {"even", "cells"}) == "cells";
     } else {
-        for (const char* key : {"nozzle_count", "nozzle_width", "background_velocity"})
+        for (const char* key :
+             {"nozzle_count", "nozzle_width", "background_velocity", "nozzle_placement"})
             k.forbid(key, "only with inlet = \"nozzles\"");
     }
     g.step_ratio = static_cast<int>(k.integer("step_ratio", 10, 1, 100000));

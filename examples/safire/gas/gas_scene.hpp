@@ -13,6 +13,9 @@
 //   nozzle_count = 6             # evenly spaced (per horizontal axis in 3D)
 //   nozzle_width = 3.7e-3        # m
 //   background_velocity = 0.0    # m/s through the porous plate besides the nozzles
+//   nozzle_placement = "even"    # or "cells": each evenly spaced centre moved to the centre of
+//                                # the bottom cell it falls in, so that a nozzle one cell wide
+//                                # feeds one cell (the thesis' nozzles are cell flags, 3.2.3)
 //   step_ratio = 10              # particle steps per gas step
 //   coupling = "sequential"      # or "lagged": the gas steps beside the particles, which take
 //                                # the forces of the gas step before (fluidized_bed.hpp)
@@ -28,6 +31,7 @@
 #include "simple_solver.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace safire::gas {
@@ -45,6 +49,7 @@ struct GasScene {
     int nozzle_count = 0;
     double nozzle_width = 0.0;
     double background_velocity = 0.0;
+    bool nozzles_on_cells = false; // nozzle_placement = "cells"
     double pulse_velocity = 0.0, pulse_period = 0.0, pulse_duration = 0.0, pulse_width = 0.0;
     bool pulse = false;
     int step_ratio = 10;
@@ -101,6 +106,11 @@ InflowPlan<Dim> GasScene::inflow_plan(const Scene& s, const VelocitySchedule& in
             o.center[0] = (k % per_axis + 0.5) * span[0] / per_axis;
             if constexpr (Dim == 3)
                 o.center[1] = (k / per_axis + 0.5) * span[1] / per_axis;
+            if (nozzles_on_cells)
+                for (std::size_t a = 0; a + 1 < Dim; ++a) {
+                    const double dx = span[a] / cells[a];
+                    o.center[a] = (std::floor(o.center[a] / dx) + 0.5) * dx;
+                }
             plan.nozzles.push_back(o);
         }
     } else {
