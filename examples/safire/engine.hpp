@@ -375,8 +375,7 @@ public:
         // The file's lists were built for its writer's skin and reach. They serve this engine
         // as they are (so that a restart continues bit for bit) only if they hold every slot
         // this engine's cutoff finds at the positions they were built at; else rebuild now.
-        reach_ = particle_law_.reach(largest_radius(), largest_radius());
-        wall_reach_ = wall_reach();
+        size_reach();
         const auto holds = [](const std::vector<std::uint64_t>& list,
                               const std::vector<std::uint64_t>& needed) {
             return std::includes(list.begin(), list.end(), needed.begin(), needed.end());
@@ -504,6 +503,14 @@ private:
 
     // New lists (after renumbering the particles first, if asked).
     void rebuild(bool renumber = false);
+    // The reach of the lists about to be built (reach_, wall_reach_): the law's, or for a solid
+    // law that of the largest bonds that can grow before the lists must be rebuilt.
+    void size_reach();
+    // Solid laws: whether a neck may outgrow what the lists reach for in this step.
+    bool necks_outgrow_lists() const;
+    // The step's sintering conditions (Mikami 1998, 3.5.1), the same for the whole bed: a zero
+    // temperature and growth unless a solid law is sintering at this time.
+    cohesive::SinteringStep sintering_step() const;
     // Renumbers the particles in the order of cells of edge contact + reach (EngineConfig::
     // sort_every), with their slots, histories and films.
     void sort_along_cells();
@@ -622,6 +629,16 @@ private:
     double time_ = 0.0, reach_ = 0.0, wall_reach_ = 0.0;
     std::int64_t steps_ = 0, rebuilds_ = 0;
     bool lists_valid_ = false;
+
+    // Solid laws: the lists reach only as far as the bonds that can exist before they are
+    // rebuilt (SolidBridge::neck_radius_bound from the necks at the last rebuild and the growth
+    // since), not as far as a full-grown neck could stretch (0.79 d for a smooth 200 um shot).
+    struct NeckLimits {
+        double pair_built = 0.0, wall_built = 0.0; // largest necks at the last rebuild (m)
+        double pair = 0.0, wall = 0.0;             // the necks the lists reach for (m)
+        double growth_time = 0.0;                  // sum of C(T) dt since the last rebuild
+    };
+    NeckLimits necks_;
 };
 
 // ---- the members that hold the inner loops (out of the class, so that engine_instances.hpp can
@@ -644,7 +661,7 @@ void Engine<Dim, Law>::step() {
     time_ += dt;
     ++steps_;
     const bool renumber = config_.sort_every > 0 && steps_ % config_.sort_every == 0;
-    if (renumber || 4.0 * moved2 > config_.skin * config_.skin)
+    if (renumber || 4.0 * moved2 > config_.skin * config_.skin || necks_outgrow_lists())
         rebuild(renumber);
     compute_forces();
     std::int64_t bad = n;
@@ -664,9 +681,6 @@ template <int Dim, class Law>
 void Engine<Dim, Law>::start() {
     for (std::size_t p = 0; p < size(); ++p)
         check_inside(p, x_[p], r_[p], Inside::pressing);
-    const double r_max = largest_radius();
-    reach_ = particle_law_.reach(r_max, r_max);
-    wall_reach_ = wall_reach();
     rebuild();
     // The forces of the initial state, without advancing the histories (or films) by a step.
     const std::vector<History> pairs = pair_history_, walls = wall_history_;
@@ -739,6 +753,7 @@ void Engine<Dim, Law>::rebuild(bool renumber) {
     }
     if (renumber)
         sort_along_cells();
+    size_reach();
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
     merge(pairs_within_cutoff(x_), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
         if constexpr (liquid) {
@@ -765,10 +780,71 @@ void Engine<Dim, Law>::rebuild(bool renumber) {
 }
 
 template <int Dim, class Law>
+cohesive::SinteringStep Engine<Dim, Law>::sintering_step() const {
+    const double dt = config_.step;
+    if constexpr (solid)
+        if (temperature_ > 0.0 && time_ >= sintering_from_)
+            return particle_law_.template part<BridgeParts<Law>::solid_index>().step(dt,
+                                                                                     temperature_);
+    return {dt, 0.0, 0.0};
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::size_reach() {
+    const double r_max = largest_radius(), plate = std::numeric_limits<double>::infinity();
+    reach_ = particle_law_.reach(r_max, r_max);
+    wall_reach_ = wall_reach();
+    if constexpr (solid) {
+        constexpr std::size_t part = BridgeParts<Law>::solid_index;
+        const auto& bond = particle_law_.template part<part>();
+        const auto& wall_bond = wall_law_.template part<part>();
+        const auto largest = [](const std::vector<History>& slots) {
+            double x = 0.0;
+            for (const History& h : slots)
+                x = std::max(x, std::get<part>(h.parts).neck_radius);
+            return x;
+        };
+        // Room to grow: necks 1.25 times as wide, or a thousand steps at this step's rate.
+        const double ahead = 1000.0 * config_.step * sintering_step().coefficient;
+        necks_ = NeckLimits{largest(pair_history_), largest(wall_history_), 0.0, 0.0, 0.0};
+        necks_.pair = std::max(1.25 * necks_.pair_built,
+                               bond.neck_radius_bound(necks_.pair_built, ahead, r_max, r_max));
+        necks_.wall = config_.sintering_walls
+                          ? std::max(1.25 * necks_.wall_built,
+                                     wall_bond.neck_radius_bound(necks_.wall_built, ahead, r_max,
+                                                                 plate))
+                          : necks_.wall_built; // inert walls grow no neck
+        // A neck's radius may overshoot its bound by 1e-9 (SolidBridge's Newton step).
+        reach_ = std::min(reach_, bond.reach_at(necks_.pair) * (1.0 + 1e-6));
+        wall_reach_ = std::min(wall_reach_, wall_bond.reach_at(necks_.wall) * (1.0 + 1e-6));
+    }
+}
+
+template <int Dim, class Law>
+bool Engine<Dim, Law>::necks_outgrow_lists() const {
+    if constexpr (solid) {
+        constexpr std::size_t part = BridgeParts<Law>::solid_index;
+        const double r_max = largest_radius(), plate = std::numeric_limits<double>::infinity();
+        const double g = necks_.growth_time + sintering_step().coefficient * config_.step;
+        if (g == 0.0)
+            return false;
+        return particle_law_.template part<part>().neck_radius_bound(necks_.pair_built, g, r_max,
+                                                                     r_max) > necks_.pair ||
+               (config_.sintering_walls && wall_law_.template part<part>().neck_radius_bound(
+                                               necks_.wall_built, g, r_max, plate) > necks_.wall);
+    } else {
+        return false;
+    }
+}
+
+template <int Dim, class Law>
 void Engine<Dim, Law>::sort_along_cells() {
     if (x_.empty()) // no particles, no cell edge
         return;
-    CellGrid<Dim> grid(config_.lo, config_.hi, 2.0 * largest_radius() + reach_);
+    // The law's reach, not the lists' (which a solid law sizes by its bonds): the renumbering
+    // order must not depend on when the lists were built.
+    const double r_max = largest_radius();
+    CellGrid<Dim> grid(config_.lo, config_.hi, 2.0 * r_max + particle_law_.reach(r_max, r_max));
     grid.fill(x_);
     const std::span<const std::uint32_t> order = grid.members(); // new index -> old
     const std::size_t n = size();
@@ -827,12 +903,8 @@ void Engine<Dim, Law>::sort_along_cells() {
 template <int Dim, class Law>
 void Engine<Dim, Law>::compute_forces() {
     const double dt = config_.step;
-    // Mikami 1998, 3.5.1: the step's sintering conditions, once per step for the whole bed.
-    cohesive::SinteringStep sintering{dt, 0.0, 0.0};
-    if constexpr (solid)
-        if (temperature_ > 0.0 && time_ >= sintering_from_)
-            sintering =
-                particle_law_.template part<BridgeParts<Law>::solid_index>().step(dt, temperature_);
+    const cohesive::SinteringStep sintering = sintering_step();
+    necks_.growth_time += sintering.coefficient * dt;
     if constexpr (liquid) {
         forces_and_liquid_bridges(dt, sintering);
     } else {

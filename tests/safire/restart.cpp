@@ -5,6 +5,7 @@
 #include "bed.hpp"
 #include "by_id.hpp"
 #include "engine_variant.hpp"
+#include "same_bits.hpp"
 #include "scene.hpp"
 #include "state_io.hpp"
 #include "thesis_beads.hpp"
@@ -19,19 +20,10 @@
 #include <omp.h>
 
 namespace {
+using safire_test::same_bits;
 
 // Renumbered on both sides of a checkpoint.
 const std::string small_bed = safire_test::small_3d_bed() + "[run]\nsort_every = 50\n";
-
-template <class E>
-bool same_bits(const E& a, const E& b) {
-    const auto same = [](auto x, auto y) {
-        return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size_bytes()) == 0;
-    };
-    return same(a.positions(), b.positions()) && same(a.velocities(), b.velocities()) &&
-           same(a.spins(), b.spins()) && same(a.contact_forces(), b.contact_forces()) &&
-           same(a.ids(), b.ids());
-}
 
 // The scene's engine loaded from a state file and stepped `steps` times.
 template <class E>

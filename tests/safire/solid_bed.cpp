@@ -7,6 +7,7 @@
 
 #include "bed.hpp"
 #include "engine_variant.hpp"
+#include "same_bits.hpp"
 #include "scene.hpp"
 
 #include <catch2/catch.hpp>
@@ -201,4 +202,56 @@ TEST_CASE("with sintering walls a particle resting on the distributor grows a sp
     CHECK_THROWS_AS(over_hole.set_wall_openings({{1, {centre, 0.0}, s.diameter}}),
                     safire::run_error);
     CHECK_THROWS_AS(over_hole.set_wall_openings({{0, {centre, 0.0}, 0.0}}), safire::run_error);
+}
+
+TEST_CASE("the pair lists reach only as far as the bonds that can grow before their rebuild") {
+    // Smooth steel shot (one neck of the sphere's curvature per contact: a full-grown bond
+    // stretches 0.2 d between particles and 0.79 d on a wall) with sintering walls, sintered
+    // and stirred. Every live bond stays within the lists' reach at every step, that reach is
+    // far below a full-grown neck's, and the bed is the one a list wide enough for full-grown
+    // necks everywhere computes, to the bit.
+    safire::Scene s = safire::load_scene(std::filesystem::path(COHESIVE_SOURCE_DIR) /
+                                         "examples/safire/scenes/short_solid.toml");
+    s.sintering.asperities = 0;
+    s.sintering.walls = true;
+    s.sort_every = 0; // only the necks' growth and the stir rebuild the lists
+    const auto sintered = [&](double skin_fraction, bool check_reach) {
+        s.skin_fraction = skin_fraction;
+        auto e = std::get<SolidEngine>(safire::make_engine(s));
+        safire::insert_particles(e, s);
+        while (e.time() < s.settle_duration)
+            e.step();
+        e.set_temperature(s.sintering.temperature, e.time());
+        const auto& bond = e.particle_law().part<2>();
+        std::mt19937_64 rng(5);
+        long beyond = 0, bonds = 0;
+        for (long step = 0; step < 4000; ++step) {
+            if (step == 2000) // stir the upper part: bonds break, new contacts form
+                for (std::size_t p = 0; p < e.size(); ++p)
+                    if (e.positions()[p].y() > 0.2 * s.height)
+                        e.set_velocity(p, {0.05 * safire::symmetric_unit(rng),
+                                           0.05 * safire::symmetric_unit(rng)});
+            e.step();
+            if (!check_reach)
+                continue;
+            for (std::size_t k = 0; k < e.pair_slots(); ++k) {
+                const double x = std::get<2>(e.pair_history(k).parts).neck_radius;
+                bonds += x > 0.0;
+                beyond += bond.reach_at(x) > e.reach();
+            }
+        }
+        if (check_reach) {
+            CHECK(bonds > 100000);
+            CHECK(beyond == 0);
+            const double r = 0.5 * s.diameter;
+            CHECK(e.reach() < 0.1 * bond.reach(r, r));
+        }
+        return e;
+    };
+    const double full_reach = 0.8; // of d: the wall's full-grown neck and more
+    const SolidEngine sized = sintered(s.skin_fraction, true);
+    const SolidEngine wide = sintered(s.skin_fraction + full_reach, false);
+    CHECK(sized.bridge_count() > 50);
+    CHECK(wide.rebuilds() < sized.rebuilds());
+    CHECK(safire_test::same_bits(sized, wide));
 }

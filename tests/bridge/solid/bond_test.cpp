@@ -165,6 +165,51 @@ TEST_CASE("Inside a ContactLaw: tension spring, no sliding, reach", "[solid][bon
     CHECK(law.reach(radius, radius) == Approx(20e6 * 9 * std::numbers::pi * 1e-10 / 800.0));
 }
 
+TEST_CASE("A neck bound from the summed growth coefficients holds every neck, and its reach",
+          "[solid][bond][reach]") {
+    // Contacts that touch for a while, in steps at a changing temperature, some of them young
+    // collisions credited less than dt (the linear-spring clock): every neck stays below
+    // neck_radius_bound(x0, sum C dt), which is the neck itself for a contact credited in full
+    // (real time), until it caps at a. reach_at(x) is the gap at which necks of radius x break.
+    const Bridge real_time{SurfaceDiffusion{}, parameters()};
+    SolidBridgeParameters collisions = parameters();
+    collisions.clock = CollisionClock::linear_spring(iron().elastic, 800.0);
+    const Bridge young{SurfaceDiffusion{}, collisions};
+    const double a = 10e-6;
+    BridgeHistory full, credited;
+    double growth_time = 0.0, x0 = 0.0;
+    bool capped = false;
+    for (int k = 0; k < 20000; ++k) {
+        // A young collision's microseconds first, then up to a full-grown neck in a year.
+        const double dt = k < 5000 ? 1e-9 : 2e3;
+        const double temperature = 1000.0 + 273.0 * (k % 7) / 6.0;
+        const SinteringStep step = real_time.step(dt, temperature);
+        const Contact<3> c = iron_pair(-1e-8, Vec<3>{1e-2, 0.0, 0.0}); // approaching
+        real_time.update(c, full, step, Interaction<3>{});
+        young.update(c, credited, step, Interaction<3>{});
+        growth_time += step.coefficient * dt;
+        const double bound = real_time.neck_radius_bound(x0, growth_time, radius, radius);
+        REQUIRE(bound <= a);
+        CHECK(full.neck_radius <= bound * (1.0 + 1e-9)); // neck_radius_of: a Newton step
+        CHECK(full.neck_radius >= bound * (1.0 - 1e-9));
+        CHECK(credited.neck_radius <= bound * (1.0 + 1e-9));
+        capped = capped || bound == a;
+        if (k == 4999) { // a bound from a later start holds too
+            REQUIRE(credited.sintering_time < 0.5 * full.sintering_time); // credited less than dt
+            x0 = credited.neck_radius;
+            growth_time = 0.0;
+            full = credited;
+        }
+    }
+    CHECK(capped);
+    CHECK(full.neck_radius == Approx(a).epsilon(1e-9)); // neck_radius_of, as above
+    CHECK(real_time.reach_at(full.neck_radius) == Approx(real_time.reach(radius, radius)));
+    const BridgeHistory h = grown(real_time, 1273.0, 10.0);
+    CHECK(real_time.reach_at(h.neck_radius) ==
+          Approx(real_time.tensile_strength(h) / 800.0).epsilon(1e-12));
+    CHECK(real_time.reach_at(0.0) == 0.0);
+}
+
 namespace {
 // Hertz impact by RK4: m x'' = -K x^(3/2), x(0) = 0, x'(0) = v; the time x returns to 0.
 double integrated_hertz_duration(double m, double k, double v) {

@@ -170,9 +170,25 @@ public:
     // Largest gap (m) at which an intact bond can still hold: its full-grown tensile strength
     // sigma_n n pi a^2 over k_b. Neighbor lists must keep bonded pairs this far apart.
     double reach(double ri, double rj) const {
-        const double a = p_.roughness.curvature_radius(ri, rj);
-        return neck_force(p_.normal_strength, cohesive::neck_area(p_.roughness.neck_count(), a)) /
+        return reach_at(p_.roughness.curvature_radius(ri, rj));
+    }
+    // Largest gap (m) at which a bond of necks of radius x (m) can still hold: sigma_n n pi x^2
+    // over k_b (Eq. 3.27 with the bond's spring). A bond of younger necks breaks nearer.
+    double reach_at(double neck_radius) const {
+        return neck_force(p_.normal_strength,
+                          cohesive::neck_area(p_.roughness.neck_count(), neck_radius)) /
                p_.tensile_stiffness;
+    }
+    // An upper bound (m) on the neck radius of a contact of spheres ri, rj whose necks were at
+    // most x (m), after steps whose growth coefficients times their dt sum to `growth_time`
+    // (the sum of SinteringStep::coefficient * dt): a step adds at most C(T) a^m dt to x^n, as
+    // the collision clock never credits more than dt, and growth stops at x = a. Lets a
+    // neighbor list reach only as far as the bonds that can exist before its next rebuild.
+    double neck_radius_bound(double x, double growth_time, double ri, double rj) const {
+        const double a = p_.roughness.curvature_radius(ri, rj);
+        const double bound =
+            power<Growth::neck_exponent>(x) + power<Growth::curvature_exponent>(a) * growth_time;
+        return std::min(a, std::pow(bound, 1.0 / Growth::neck_exponent));
     }
 
 private:
