@@ -2,9 +2,10 @@
 # The thesis' sintering bed (Mikami 1998, 3.5.2, Table 3.8, Figs. 3.41-3.42) with walls and
 # distributor that sinter or not, and with or without surface roughness: `safire run` of
 # examples/safire/scenes/thesis_solid_1273k.toml for DURATION s (default 3; sintering from
-# 0.5 s) for every WALLS:SURFACE of CASES (default "sinter:rough sinter:smooth"; WALLS is
-# contact.sintering.walls, "inert" or "sinter"; SURFACE "rough" is the scene's 9 asperities of
-# 10 um, "smooth" one neck of the sphere's curvature, 100 um, as Fig. 3.41), each from the
+# 0.5 s) for every WALLS:SURFACE[:PLACEMENT] of CASES (default "sinter:rough sinter:smooth";
+# WALLS is contact.sintering.walls, "inert" or "sinter"; SURFACE "rough" is the scene's 9
+# asperities of 10 um, "smooth" one neck of the sphere's curvature, 100 um, as Fig. 3.41;
+# PLACEMENT is gas.nozzle_placement, "even" when left out, or "cells"), each from the
 # scene's settled bed, two runs at a time on one thread each, with a checkpoint every 0.5 s
 # (`safire run OUT_DIR/NAME.toml --restart --duration T` carries a case on). A long-run target
 # (9-12 wall minutes per simulated second on 2 idle cores), not in ctest; docs/validation.md,
@@ -25,10 +26,14 @@ sed "s|^directory = .*|directory = \"$out/$base\"|" "$scene" > "$out/$base.toml"
 [ -f "$out/$base/settled.bed" ] ||
     "$safire" settle "$out/$base.toml" --threads 2 --json > "$out/${base}_settle.json"
 
-# `safire run` of one WALLS:SURFACE case on one thread, with series.csv every 0.02 s.
+# `safire run` of one WALLS:SURFACE[:PLACEMENT] case on one thread, with series.csv every
+# 0.02 s.
 run() {
-    local walls=${1%:*} surface=${1#*:} name=${1/:/_} edit=
+    local walls=${1%%:*} rest=${1#*:} name=${1//:/_} edit=
+    local surface=${rest%%:*} placement=even
+    [ "$rest" != "$surface" ] && placement=${rest#*:}
     [ "$surface" = smooth ] && edit='s|^asperities = [^#]*|asperities = 0 |; /^asperity_radius/d;'
+    [ "$placement" != even ] && edit+="s|^inlet = .*|&\nnozzle_placement = \"$placement\"|;"
     if python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$out/$name.json" 2> /dev/null
     then
         return
@@ -72,10 +77,10 @@ for name in names:
 PY
 first=${cases%% *}
 weight=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["bed_weight_per_area"])' \
-    "$out/${first/:/_}.json")
+    "$out/${first//:/_}.json")
 plots=
 for c in $cases; do
-    plots+="'$out/${c/:/_}/pressure_drop.csv' skip 1 every 100 using 1:3 with lines title '${c/:/, }', "
+    plots+="'$out/${c//:/_}/pressure_drop.csv' skip 1 every 100 using 1:3 with lines title '${c//:/, }', "
 done
 gnuplot <<GP
 set terminal pngcairo size 900,450
