@@ -9,7 +9,7 @@
 # scene's settled bed, two runs at a time on one thread each, with a checkpoint every 0.5 s
 # (`safire run OUT_DIR/NAME.toml --restart --duration T` carries a case on). A long-run target
 # (9-12 wall minutes per simulated second on 2 idle cores), not in ctest; docs/validation.md,
-# safire-wet, "Day 16".
+# safire-wet, "Day 16" and "Day 17".
 #   bench/safire/thesis_solid_walls.sh SAFIRE OUT_DIR
 # OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_solid_walls.md the table per
 # 0.5 s window, OUT_DIR/solid_walls_pressure_drop.png the drops over time (as Fig. 3.42). A
@@ -41,7 +41,7 @@ run() {
     mkdir -p "$out/$name"
     cp "$out/$base/settled.bed" "$out/$name/"
     sed "s|^directory = .*|directory = \"$out/$name\"\ncsv_every = 0.02\npng_every = 0.1\ncheckpoint_every = 0.5|;
-         s|^\[time\]|walls = \"$walls\"\n\n&|; $edit" "$scene" > "$out/$name.toml"
+         s|^walls = .*|walls = \"$walls\"|; $edit" "$scene" > "$out/$name.toml"
     "$safire" run "$out/$name.toml" --duration "$duration" --threads 1 --json > "$out/$name.json" \
         2> "$out/$name.err"
 }
@@ -64,10 +64,11 @@ for name in names:
     with open(f"{out}/{name}/series.csv") as f:
         head = next(f).strip().split(",")
         rows = [dict(zip(head, map(float, line.split(",")))) for line in f]
-    for k in range(int(math.ceil(2 * t_end))):
-        t0, t1 = 0.5 * k, min(0.5 * (k + 1), t_end)
-        mean, rms = fluctuation(f"{out}/{name}/pressure_drop.csv", t0, t1 + (t1 == t_end))
-        w = [r for r in rows if t0 <= r["time_s"] < t1 + (t1 == t_end)]
+    end = min(t_end, round(rows[-1]["time_s"], 6))  # a case carried less far ends earlier
+    for k in range(int(math.ceil(2 * end))):
+        t0, t1 = 0.5 * k, min(0.5 * (k + 1), end)
+        mean, rms = fluctuation(f"{out}/{name}/pressure_drop.csv", t0, t1 + (t1 == end))
+        w = [r for r in rows if t0 <= r["time_s"] < t1 + (t1 == end)]
         span = lambda key, scale=1.0, spec=".2f": (
             f"{min(r[key] for r in w) * scale:{spec}}-{max(r[key] for r in w) * scale:{spec}}")
         plate = sum(r["distributor_pressure_Pa"] for r in w) / len(w) / weight

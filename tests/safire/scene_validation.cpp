@@ -281,6 +281,7 @@ TEST_CASE("the shipped wet and sintering scenes load as the thesis' tables say")
     CHECK(hot1273.sintering.normal_strength == 4e6);
     CHECK(hot1273.sintering.shear_strength == 1.6e7);
     CHECK(hot1273.step == 1e-6);
+    CHECK(hot1273.sintering.walls);  // the plate sinters: Fig. 3.42's trends (validation.md)
     CHECK(hot1273.warnings.empty()); // 1e-6 s is below the stable step
     for (const char* name : {"short_wet.toml", "short_solid.toml"}) {
         INFO(name);
