@@ -507,7 +507,7 @@ private:
     // law that of the largest bonds that can grow before the lists must be rebuilt.
     void size_reach();
     // Solid laws: whether a neck may outgrow what the lists reach for in this step.
-    bool necks_outgrow_lists() const;
+    bool necks_outgrow_lists(const cohesive::SinteringStep& sintering) const;
     // The step's sintering conditions (Mikami 1998, 3.5.1), the same for the whole bed: a zero
     // temperature and growth unless a solid law is sintering at this time.
     cohesive::SinteringStep sintering_step() const;
@@ -559,7 +559,7 @@ private:
             j_slots_[next[pair_j(k)]++] = static_cast<std::uint32_t>(k);
     }
 
-    void compute_forces();
+    void compute_forces(const cohesive::SinteringStep& sintering);
     // One slot's force, torques and history (and a solid law's necks): the force loop's body,
     // flattened so that everything it calls is inlined (core/inline.hpp).
     COHESIVE_FLATTEN void pair_slot_force(std::int64_t k, double dt,
@@ -634,6 +634,7 @@ private:
     // rebuilt (SolidBridge::neck_radius_bound from the necks at the last rebuild and the growth
     // since), not as far as a full-grown neck could stretch (0.79 d for a smooth 200 um shot).
     struct NeckLimits {
+        double radius = 0.0;                       // largest particle radius then (m)
         double pair_built = 0.0, wall_built = 0.0; // largest necks at the last rebuild (m)
         double pair = 0.0, wall = 0.0;             // the necks the lists reach for (m)
         double growth_time = 0.0;                  // sum of C(T) dt since the last rebuild
@@ -661,9 +662,10 @@ void Engine<Dim, Law>::step() {
     time_ += dt;
     ++steps_;
     const bool renumber = config_.sort_every > 0 && steps_ % config_.sort_every == 0;
-    if (renumber || 4.0 * moved2 > config_.skin * config_.skin || necks_outgrow_lists())
+    const cohesive::SinteringStep sintering = sintering_step();
+    if (renumber || 4.0 * moved2 > config_.skin * config_.skin || necks_outgrow_lists(sintering))
         rebuild(renumber);
-    compute_forces();
+    compute_forces(sintering);
     std::int64_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad) if (parallel())
     for (std::int64_t p = 0; p < n; ++p) {
@@ -685,7 +687,7 @@ void Engine<Dim, Law>::start() {
     // The forces of the initial state, without advancing the histories (or films) by a step.
     const std::vector<History> pairs = pair_history_, walls = wall_history_;
     const Films films = films_;
-    compute_forces();
+    compute_forces(sintering_step());
     pair_history_ = pairs;
     wall_history_ = walls;
     films_ = films;
@@ -806,7 +808,7 @@ void Engine<Dim, Law>::size_reach() {
         };
         // Room to grow: necks 1.25 times as wide, or a thousand steps at this step's rate.
         const double ahead = 1000.0 * config_.step * sintering_step().coefficient;
-        necks_ = NeckLimits{largest(pair_history_), largest(wall_history_), 0.0, 0.0, 0.0};
+        necks_ = NeckLimits{r_max, largest(pair_history_), largest(wall_history_), 0.0, 0.0, 0.0};
         necks_.pair = std::max(1.25 * necks_.pair_built,
                                bond.neck_radius_bound(necks_.pair_built, ahead, r_max, r_max));
         necks_.wall = config_.sintering_walls
@@ -821,11 +823,11 @@ void Engine<Dim, Law>::size_reach() {
 }
 
 template <int Dim, class Law>
-bool Engine<Dim, Law>::necks_outgrow_lists() const {
+bool Engine<Dim, Law>::necks_outgrow_lists(const cohesive::SinteringStep& sintering) const {
     if constexpr (solid) {
         constexpr std::size_t part = BridgeParts<Law>::solid_index;
-        const double r_max = largest_radius(), plate = std::numeric_limits<double>::infinity();
-        const double g = necks_.growth_time + sintering_step().coefficient * config_.step;
+        const double r_max = necks_.radius, plate = std::numeric_limits<double>::infinity();
+        const double g = necks_.growth_time + sintering.coefficient * sintering.dt;
         if (g == 0.0)
             return false;
         return particle_law_.template part<part>().neck_radius_bound(necks_.pair_built, g, r_max,
@@ -901,9 +903,8 @@ void Engine<Dim, Law>::sort_along_cells() {
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::compute_forces() {
+void Engine<Dim, Law>::compute_forces(const cohesive::SinteringStep& sintering) {
     const double dt = config_.step;
-    const cohesive::SinteringStep sintering = sintering_step();
     necks_.growth_time += sintering.coefficient * dt;
     if constexpr (liquid) {
         forces_and_liquid_bridges(dt, sintering);
