@@ -55,22 +55,23 @@ public:
             members_[next[cell_of_[p]]++] = static_cast<std::uint32_t>(p);
     }
 
-    // Calls f(j) for every particle j in the cells around particle p's (p's own included),
-    // in increasing cell order and, within a cell, in increasing index order.
+    // Calls f(begin, end) for each run [begin, end) of members() in the cells around particle
+    // p's (p's own included): the cells along the first axis are consecutive, so each row of
+    // up to three cells is one run. Runs come in increasing cell order.
     template <class F>
-    void for_each_near(std::uint32_t p, F&& f) const {
+    void for_each_near_run(std::uint32_t p, F&& f) const {
         const std::array<int, Dim> c = unpack(cell_of_[p]);
         std::array<int, Dim> lo, hi;
         for (int d = 0; d < Dim; ++d) {
             lo[d] = std::max(0, c[d] - 1);
             hi[d] = std::min(count_[d] - 1, c[d] + 1);
         }
+        const auto row_length = static_cast<std::uint32_t>(hi[0] - lo[0]);
         std::array<int, Dim> q = lo;
         while (true) {
-            const std::uint32_t cell = index(q);
-            for (std::uint32_t m = start_[cell]; m < start_[cell + 1]; ++m)
-                f(members_[m]);
-            int d = 0;
+            const std::uint32_t first = index(q);
+            f(start_[first], start_[first + row_length + 1]);
+            int d = 1;
             while (d < Dim && ++q[d] > hi[d]) {
                 q[d] = lo[d];
                 ++d;

@@ -516,6 +516,10 @@ private:
     void sort_along_cells();
     // Sorted keys of the pair and wall slots within the cutoff (contact + reach + skin) at x.
     std::vector<std::uint64_t> pairs_within_cutoff(std::span<const Vec> x) const;
+    struct Sphere {
+        Vec x;
+        double r;
+    };
     std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
 
     // Every slot's record is rewritten by the next force pass, so a record array that must grow
@@ -706,23 +710,42 @@ std::vector<std::uint64_t> Engine<Dim, Law>::pairs_within_cutoff(std::span<const
 
     const std::int64_t n = size();
     const int threads = parallel() ? omp_get_max_threads() : 1;
+    // The particles' positions and radii in the grid's order, so that a row of cells is read
+    // as one contiguous run (the search took a quarter of a slugging bed A's time reading them
+    // scattered: docs/performance.md, safire-gas, day 18).
+    const std::span<const std::uint32_t> members = grid.members();
+    std::vector<Sphere> spheres(members.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::int64_t m = 0; m < n; ++m)
+        spheres[m] = {x[members[m]], r_[members[m]]};
     std::vector<std::vector<std::uint64_t>> found(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
+        // The thread's keys are mine[0, kept). Every candidate's key is written and kept by
+        // moving past it, without a branch (a third are kept, as chance has it); mine only
+        // grows, so that its new elements are zeroed seldom.
         auto& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+        std::size_t kept = 0;
         const auto [begin, end] = thread_range(n);
         for (std::int64_t p = begin; p < end; ++p) {
             const auto i = static_cast<std::uint32_t>(p);
-            const std::size_t first = mine.size();
-            grid.for_each_near(i, [&](std::uint32_t j) {
-                if (j <= i)
-                    return;
-                const double cut = r_[i] + r_[j] + reach_ + skin;
-                if ((x[j] - x[i]).squaredNorm() < cut * cut)
-                    mine.push_back(key(i, j));
+            const Vec xi = x[i];
+            const double ri = r_[i];
+            const std::size_t first = kept;
+            grid.for_each_near_run(i, [&](std::uint32_t run_begin, std::uint32_t run_end) {
+                if (mine.size() < kept + (run_end - run_begin))
+                    mine.resize(2 * (kept + (run_end - run_begin)));
+                for (std::uint32_t m = run_begin; m < run_end; ++m) {
+                    const std::uint32_t j = members[m];
+                    const double cut = ri + spheres[m].r + reach_ + skin;
+                    mine[kept] = key(i, j);
+                    kept += (j > i) & ((spheres[m].x - xi).squaredNorm() < cut * cut);
+                }
             });
-            std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+            std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first),
+                      mine.begin() + static_cast<std::ptrdiff_t>(kept));
         }
+        mine.resize(kept);
     }
     std::vector<std::uint64_t> keys;
     for (auto& f : found) {

@@ -1,6 +1,6 @@
 // The cell-list neighbor search against brute force on random configurations, 2D and 3D: every
 // pair within reach is in the list at every step, including after the particles moved and the
-// lists were rebuilt.
+// lists were rebuilt, and no pair beyond the cutoff is.
 
 #include "engine.hpp"
 
@@ -69,13 +69,19 @@ void check_against_brute_force(const Law& law, std::uint64_t seed, int sort_ever
     long checked = 0;
     for (int step = 0; step < 200; ++step) {
         engine.step();
-        std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-        for (std::size_t k = 0; k < engine.pair_slots(); ++k) {
-            REQUIRE(engine.pair_i(k) < engine.pair_j(k));
-            listed.insert({engine.pair_i(k), engine.pair_j(k)});
-        }
         const auto x = engine.positions();
         const auto r = engine.radii();
+        // The lists are sorted by (i, j), each pair once, and hold no pair farther than the
+        // cutoff (contact + reach + skin) when they were built: since then each particle moved
+        // at most skin / 2.
+        std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+        for (std::size_t k = 0; k < engine.pair_slots(); ++k) {
+            const std::uint32_t i = engine.pair_i(k), j = engine.pair_j(k);
+            REQUIRE(i < j);
+            REQUIRE((listed.empty() || *listed.rbegin() < std::pair{i, j}));
+            listed.insert({i, j});
+            REQUIRE((x[j] - x[i]).norm() - r[i] - r[j] < reach + 2.0 * config.skin);
+        }
         for (std::uint32_t i = 0; i < x.size(); ++i)
             for (std::uint32_t j = i + 1; j < x.size(); ++j) {
                 const double gap = (x[j] - x[i]).norm() - r[i] - r[j];
