@@ -1072,15 +1072,18 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
     }
     // Serially, in slot order; a flagged candidate that has become able to form a bridge loses
     // its flag and is updated here.
-    bool refilled = false; // has a rupture given liquid back in this pass?
+    bool refilled = false;     // has a rupture given liquid back in this pass?
+    bool flagged_left = false; // are flagged candidates left for the parallel pass below?
     const auto serial = [&](std::vector<std::vector<std::uint32_t>>& lists,
                             const auto& still_filmless, const auto& update_and_force,
                             const auto& is_bridged) {
         for (auto& candidates : lists)
             for (std::uint32_t& entry : candidates) {
                 const std::uint32_t k = entry & slot;
-                if ((entry & filmless) && (!refilled || still_filmless(k)))
+                if ((entry & filmless) && (!refilled || still_filmless(k))) {
+                    flagged_left = true;
                     continue;
+                }
                 entry = k;
                 const bool was_bridged = is_bridged(k);
                 update_and_force(k);
@@ -1103,6 +1106,8 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         },
         [&](std::uint32_t k) { return bridged(wall_history_[k]); });
     // The flagged candidates left: their updates would have changed nothing; their forces now.
+    if (!flagged_left)
+        return;
 #pragma omp parallel num_threads(threads)
     {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
