@@ -20,7 +20,11 @@
 #            12 x 12 x 60 cells), into tall/: whether the plug breaks up given room to rise
 #   rise     `safire run` for RISE_DURATION (default 1.5 s) with u0 raised from zero over
 #            RISE_TIME (default 0.4 s; [gas] start_up_time) instead of switched on at once, into
-#            rise/: whether the bed then bubbles as a whole instead of lifting as one plug
+#            rise/: whether the bed then bubbles as a whole instead of lifting as one plug. It
+#            leaves a checkpoint every 0.05 s (rise/checkpoint.state: the last one)
+#   slug_bench `safire bench --steps 300` of rise's last checkpoint as a settled bed, into
+#            slug_bench/: the particle step of a slugging bed (from RISE_DURATION = 0.7 s)
+#            without gas, its lists rebuilt every few steps (docs/performance.md, day 18)
 #   umf      `safire umf --json` of the scene's shortened ramp ([gas.umf]: hold 0.1 s, 1.2 -> 0 m/s
 #            over 0.35 s)
 #   rise_umf `safire umf --json` with u0 raised from zero over 0.4 s, held at 1.2 m/s to 1.0 s
@@ -47,7 +51,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${1:-$root/build/beda}" && pwd)
 shift || true
-stages=${*:-settle packing run perf nozzles tall rise umf wet_settle wet wet_rise}
+stages=${*:-settle packing run perf nozzles tall rise slug_bench umf wet_settle wet wet_rise}
 scene=$root/bench/safire/bed_a/bed_a.toml
 safire=$build/examples/safire/safire
 out=$root/build/beda-out/bed_a
@@ -62,6 +66,7 @@ mkdir -p "$out"
 # The thesis' wet bed A, as a sed script that adds the liquid to the scene's [contact] table.
 wet_contact='s|^friction = 0.3 *$|friction = 0.3\n\n[contact.liquid]\nmodel = "table"\nvolume_hat = 1.0e-3\ncontact_angle = 0.0\nsurface_tension = 0.073\nhalf_bridges = 12\nwalls = "wet"|'
 rise_gas="s|^step_ratio = 10|step_ratio = 10\nstart_up_time = ${RISE_TIME:-0.4} # s|"
+rise_checkpoints="s|^vtk_every = 0.05 # s|&\ncheckpoint_every = 0.05 # s|"
 rise_umf="s|^hold = 0.1 |hold = ${RISE_TIME:-0.4} |"
 
 # `safire COMMAND SCENE ARGS...` timed; JSON to $out/STAGE.json, progress and time to STAGE.err.
@@ -111,8 +116,13 @@ for stage in $stages; do
         mkdir -p "$out/rise"
         cp "$out/settled.bed" "$out/rise/"
         sed -e "s|^directory = .*|directory = \"$out/rise\"|" \
-            -e "$rise_gas" -e "$rise_umf" "$scene" > "$out/rise/scene.toml"
+            -e "$rise_gas" -e "$rise_umf" -e "$rise_checkpoints" "$scene" > "$out/rise/scene.toml"
         job rise run "$out/rise/scene.toml" --duration "${RISE_DURATION:-1.5}" ;;
+    slug_bench)
+        mkdir -p "$out/slug_bench"
+        cp "$out/rise/checkpoint.state" "$out/slug_bench/settled.bed"
+        sed -e "s|^directory = .*|directory = \"$out/slug_bench\"|" "$scene" > "$out/slug_bench/scene.toml"
+        job slug_bench bench "$out/slug_bench/scene.toml" --steps 300 ;;
     wet_settle)
         mkdir -p "$out/wet"
         sed -e "s|^directory = .*|directory = \"$out/wet\"|" -e "$wet_contact" "$scene" \
