@@ -516,11 +516,12 @@ private:
     void sort_along_cells();
     // Sorted keys of the pair and wall slots within the cutoff (contact + reach + skin) at x.
     std::vector<std::uint64_t> pairs_within_cutoff(std::span<const Vec> x) const;
+    std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
+    // A particle's position and radius, as the pair search reads them in its grid's order.
     struct Sphere {
         Vec x;
         double r;
     };
-    std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
 
     // Every slot's record is rewritten by the next force pass, so a record array that must grow
     // is freed before it is reallocated: a vector's own growth would hold the old and the new
