@@ -517,11 +517,6 @@ private:
     // Sorted keys of the pair and wall slots within the cutoff (contact + reach + skin) at x.
     std::vector<std::uint64_t> pairs_within_cutoff(std::span<const Vec> x) const;
     std::vector<std::uint64_t> walls_within_cutoff(std::span<const Vec> x) const;
-    // A particle's position and radius, as the pair search reads them in its grid's order.
-    struct Sphere {
-        Vec x;
-        double r;
-    };
 
     // Every slot's record is rewritten by the next force pass, so a record array that must grow
     // is freed before it is reallocated: a vector's own growth would hold the old and the new
@@ -714,8 +709,12 @@ std::vector<std::uint64_t> Engine<Dim, Law>::pairs_within_cutoff(std::span<const
     // The particles' positions and radii in the grid's order, so that a row of cells is read
     // as one contiguous run (the search took a quarter of a slugging bed A's time reading them
     // scattered: docs/performance.md, safire-gas, day 18).
+    struct Sphere {
+        Vec x;
+        double r;
+    };
     const std::span<const std::uint32_t> members = grid.members();
-    std::vector<Sphere> spheres(members.size());
+    std::vector<Sphere> spheres(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::int64_t m = 0; m < n; ++m)
         spheres[m] = {x[members[m]], r_[members[m]]};
