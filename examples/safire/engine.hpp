@@ -29,6 +29,7 @@
 // Coupling: external_forces() (drag + pressure gradient, N per particle) is added to every
 // particle at both half kicks of each step until it is overwritten.
 
+#include "balanced_ranges.hpp"
 #include "bridge_parts.hpp"
 #include "cell_grid.hpp"
 #include "errors.hpp"
@@ -618,6 +619,9 @@ private:
     std::vector<PairOut> pair_out_;
     std::vector<WallOut> wall_out_;
     std::vector<std::uint32_t> pair_first_, j_first_, j_slots_, wall_first_;
+    // The threads' shares of the pair slots in the force pass and of the particles in the
+    // gather, timed and moved so that they take equal times (balanced_ranges.hpp).
+    BalancedRanges pair_ranges_, gather_ranges_;
     // Liquid laws: per thread, the pair and wall slots whose bridge may form or rupture this step
     // (the top bit flags a candidate whose films are empty: forces_and_liquid_bridges).
     std::vector<std::vector<std::uint32_t>> pair_candidates_, wall_candidates_;
@@ -666,15 +670,21 @@ void Engine<Dim, Law>::step() {
     if (renumber || 4.0 * moved2 > config_.skin * config_.skin || necks_outgrow_lists(sintering))
         rebuild(renumber);
     compute_forces(sintering);
+    // A particle's gather reads all its slots: a dense region's particles cost more.
+    const int threads = parallel() ? omp_get_max_threads() : 1;
+    gather_ranges_.prepare(n, threads);
     std::int64_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad) if (parallel())
-    for (std::int64_t p = 0; p < n; ++p) {
-        gather(p);
-        v_[p] += half * acceleration(p);
-        w_[p] += half * inverse_inertia_[p] * t_[p];
-        if (!std::isfinite(v_[p].squaredNorm() + x_[p].squaredNorm()) && p < bad)
-            bad = p;
-    }
+#pragma omp parallel num_threads(threads) reduction(min : bad)
+    gather_ranges_.run_mine([&](std::int64_t begin, std::int64_t end) {
+        for (std::int64_t p = begin; p < end; ++p) {
+            gather(p);
+            v_[p] += half * acceleration(p);
+            w_[p] += half * inverse_inertia_[p] * t_[p];
+            if (!std::isfinite(v_[p].squaredNorm() + x_[p].squaredNorm()) && p < bad)
+                bad = p;
+        }
+    });
+    gather_ranges_.rebalance();
     if (bad < n)
         fail_non_finite(bad);
 }
@@ -934,16 +944,20 @@ void Engine<Dim, Law>::compute_forces(const cohesive::SinteringStep& sintering) 
     } else {
         const cohesive::SinteringStep wall_sintering =
             config_.sintering_walls ? sintering : cohesive::SinteringStep{dt, 0.0, 0.0};
-        const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
-#pragma omp parallel if (parallel())
+        const std::int64_t walls = wall_key_.size();
+        const int threads = parallel() ? omp_get_max_threads() : 1;
+        pair_ranges_.prepare(static_cast<std::int64_t>(pair_key_.size()), threads);
+#pragma omp parallel num_threads(threads)
         {
-#pragma omp for schedule(static) nowait
-            for (std::int64_t k = 0; k < pairs; ++k)
-                pair_slot_force(k, dt, sintering);
+            pair_ranges_.run_mine([&](std::int64_t begin, std::int64_t end) {
+                for (std::int64_t k = begin; k < end; ++k)
+                    pair_slot_force(k, dt, sintering);
+            });
 #pragma omp for schedule(static)
             for (std::int64_t k = 0; k < walls; ++k)
                 wall_slot_force(k, dt, wall_sintering);
         }
+        pair_ranges_.rebalance();
     }
 }
 
@@ -1041,6 +1055,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
     const int threads = parallel() ? omp_get_max_threads() : 1;
     pair_candidates_.resize(static_cast<std::size_t>(threads));
     wall_candidates_.resize(static_cast<std::size_t>(threads));
+    pair_ranges_.prepare(pairs, threads);
 #pragma omp parallel num_threads(threads)
     {
         // Each thread fills a vector of its own, moved in and out of the shared list: the list's
@@ -1051,14 +1066,16 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         std::vector<std::uint32_t> my_walls = std::move(wall_candidates_[t]);
         my_pairs.clear();
         my_walls.clear();
-        const auto [pair_begin, pair_end] = thread_range(pairs);
-        for (std::int64_t k = pair_begin; k < pair_end; ++k) {
-            if (pair_may_change(k))
-                my_pairs.push_back(static_cast<std::uint32_t>(k) |
-                                   (pair_filmless(k) ? filmless : 0));
-            else
-                pair_slot_force(k, dt, sintering);
-        }
+        // The candidates stay in slot order: the ranges are contiguous and in thread order.
+        pair_ranges_.run_mine([&](std::int64_t begin, std::int64_t end) {
+            for (std::int64_t k = begin; k < end; ++k) {
+                if (pair_may_change(k))
+                    my_pairs.push_back(static_cast<std::uint32_t>(k) |
+                                       (pair_filmless(k) ? filmless : 0));
+                else
+                    pair_slot_force(k, dt, sintering);
+            }
+        });
         const auto [wall_begin, wall_end] = thread_range(walls);
         for (std::int64_t k = wall_begin; k < wall_end; ++k) {
             if (wall_may_change(k))
@@ -1070,6 +1087,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         pair_candidates_[t] = std::move(my_pairs);
         wall_candidates_[t] = std::move(my_walls);
     }
+    pair_ranges_.rebalance();
     // Serially, in slot order; a flagged candidate that has become able to form a bridge loses
     // its flag and is updated here.
     bool refilled = false;     // has a rupture given liquid back in this pass?
