@@ -22,9 +22,14 @@ namespace safire {
 class BalancedRanges {
 public:
     // Before a pass over [0, n) on `threads` threads: equal shares for a new thread count (or
-    // the first pass), and the last ranges scaled to a new n (the lists were rebuilt).
+    // the first pass), and the last ranges scaled to a new n (the lists were rebuilt). A pass
+    // on one thread (the particles' steps beside a lagged gas step) keeps the shares of more.
     void prepare(std::int64_t n, int threads) {
         const auto t = static_cast<std::size_t>(threads);
+        seconds_.assign(t, 0.0);
+        alone_ = threads == 1 ? n : -1;
+        if (threads == 1)
+            return;
         if (bounds_.size() != t + 1 || n_ == 0) {
             bounds_.resize(t + 1);
             for (std::size_t s = 0; s <= t; ++s)
@@ -37,11 +42,12 @@ public:
             bounds_[t] = n;
         }
         n_ = n;
-        seconds_.assign(t, 0.0);
     }
 
     // Thread t's range [begin, end), and its time for it in this pass (s).
     std::pair<std::int64_t, std::int64_t> range(int t) const {
+        if (alone_ >= 0)
+            return {0, alone_};
         return {bounds_[static_cast<std::size_t>(t)], bounds_[static_cast<std::size_t>(t) + 1]};
     }
     void record(int t, double seconds) { seconds_[static_cast<std::size_t>(t)] = seconds; }
@@ -84,7 +90,8 @@ public:
 private:
     std::vector<std::int64_t> bounds_; // thread t's range is [bounds_[t], bounds_[t + 1])
     std::vector<double> seconds_;
-    std::int64_t n_ = 0;
+    std::int64_t n_ = 0;      // the indices of the last pass on more than one thread
+    std::int64_t alone_ = -1; // this pass's indices, if it runs on one thread
 };
 
 } // namespace safire

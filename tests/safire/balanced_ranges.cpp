@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -99,7 +100,8 @@ TEST_CASE("balanced ranges stay where the times are equal, and are kept when non
     CHECK(bounds(r, 3) == std::vector<std::int64_t>{0, 400, 800, 1200});
 }
 
-TEST_CASE("balanced ranges scale to a new index count and restart for a new thread count") {
+TEST_CASE("balanced ranges scale to a new index count, outlast a pass on one thread and restart "
+          "for a new thread count") {
     const std::int64_t n = 10000;
     const Cost cost = [&](std::int64_t k) {
         return k < n / 4 ? 5.0 : 1.0;
@@ -110,6 +112,12 @@ TEST_CASE("balanced ranges scale to a new index count and restart for a new thre
     const std::int64_t cut = r.range(0).second;
     // Half of the time, 5 (n / 4) + 3 n / 4 = 2 n, is n: the first n / 5 indices.
     CHECK(cut == Approx(n / 5).margin(n / 100));
+    // A pass on one thread (beside a lagged gas step) runs everything and keeps the shares.
+    pass(r, n, 1, cost);
+    r.prepare(n, 1);
+    CHECK(r.range(0) == std::pair<std::int64_t, std::int64_t>{0, n});
+    r.prepare(n, 2);
+    CHECK(r.range(0).second == cut);
     // The lists were rebuilt with a tenth more slots: the cut moves with them.
     r.prepare(n + n / 10, 2);
     CHECK(r.range(0).second == Approx(1.1 * static_cast<double>(cut)).margin(1.0));
