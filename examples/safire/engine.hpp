@@ -442,15 +442,18 @@ private:
     // running (a loaded bed), into a wall by up to the law's overlap guard; one that moved
     // during a run (a fast impact may press deeper), until its centre leaves the box.
     enum class Inside { whole, pressing, centre };
-    void check_inside(std::size_t p, const Vec& x, double radius, Inside how) const {
+    bool inside(const Vec& x, double radius, Inside how) const {
         const double allowed = how == Inside::whole ? radius
                                : how == Inside::pressing
                                    ? radius * (1.0 - 2.0 * wall_law_.overlap_guard())
                                    : 0.0;
-        bool inside = std::isfinite(x.squaredNorm()) && std::isfinite(radius) && radius > 0.0;
-        for (int d = 0; d < Dim && inside; ++d)
-            inside = x[d] - allowed >= config_.lo[d] && x[d] + allowed <= config_.hi[d];
-        if (inside)
+        bool in = std::isfinite(x.squaredNorm()) && std::isfinite(radius) && radius > 0.0;
+        for (int d = 0; d < Dim && in; ++d)
+            in = x[d] - allowed >= config_.lo[d] && x[d] + allowed <= config_.hi[d];
+        return in;
+    }
+    void check_inside(std::size_t p, const Vec& x, double radius, Inside how) const {
+        if (inside(x, radius, how))
             return;
         std::ostringstream m;
         m.precision(6);
@@ -482,24 +485,51 @@ private:
     static std::uint64_t key(std::uint32_t a, std::uint32_t b) {
         return (static_cast<std::uint64_t>(a) << 32) | b;
     }
-
-    // New sorted keys; the histories of the keys both lists hold are carried over, and
-    // drop(key, history) is called for each old key that is not.
-    template <class Drop>
-    static void merge(std::vector<std::uint64_t> keys, std::vector<std::uint64_t>& old_keys,
-                      std::vector<History>& histories, Drop&& drop) {
-        std::vector<History> merged(keys.size());
-        std::size_t o = 0;
-        for (std::size_t k = 0; k < keys.size(); ++k) {
-            for (; o < old_keys.size() && old_keys[o] < keys[k]; ++o)
-                drop(old_keys[o], histories[o]);
-            if (o < old_keys.size() && old_keys[o] == keys[k])
-                merged[k] = histories[o++];
+    // The threads' keys, each thread's sorted and the threads' ranges in order: all of them in
+    // order.
+    static std::vector<std::uint64_t> concatenated(std::vector<std::vector<std::uint64_t>> found) {
+        std::vector<std::uint64_t> keys;
+        for (auto& f : found) {
+            keys.insert(keys.end(), f.begin(), f.end());
+            f = {}; // freed before the merge allocates (peak memory)
         }
-        for (; o < old_keys.size(); ++o)
-            drop(old_keys[o], histories[o]);
+        return keys;
+    }
+
+    // New sorted keys; the histories of the keys both lists hold are carried over (the new
+    // ones start empty). A liquid law's drop(key, history) is called first, serially and in
+    // order, for each old key that is not held (its bridge ruptures: the films change). The
+    // carrying over runs on all threads, into `spare`, the array swapped out at the last merge
+    // (so that it is not zeroed whole on one thread).
+    template <class Drop>
+    void merge(std::vector<std::uint64_t> keys, std::vector<std::uint64_t>& old_keys,
+               std::vector<History>& histories, std::vector<History>& spare, Drop&& drop) {
+        if constexpr (liquid) {
+            std::size_t k = 0;
+            for (std::size_t o = 0; o < old_keys.size(); ++o) {
+                for (; k < keys.size() && keys[k] < old_keys[o]; ++k) {
+                }
+                if (k == keys.size() || keys[k] != old_keys[o])
+                    drop(old_keys[o], histories[o]);
+            }
+        }
+        spare.resize(keys.size());
+        const auto n = static_cast<std::int64_t>(keys.size());
+#pragma omp parallel if (parallel())
+        {
+            const auto [begin, end] = thread_range(n);
+            auto o = static_cast<std::size_t>(
+                std::lower_bound(old_keys.begin(), old_keys.end(),
+                                 begin < end ? keys[begin] : std::uint64_t{0}) -
+                old_keys.begin());
+            for (std::int64_t k = begin; k < end; ++k) {
+                for (; o < old_keys.size() && old_keys[o] < keys[k]; ++o) {
+                }
+                spare[k] = o < old_keys.size() && old_keys[o] == keys[k] ? histories[o] : History{};
+            }
+        }
         old_keys = std::move(keys);
-        histories.swap(merged);
+        histories.swap(spare);
     }
 
     // New lists (after renumbering the particles first, if asked).
@@ -537,27 +567,60 @@ private:
     }
 
     // CSR indices: each particle's pair slots as i (a contiguous range, the list is sorted by
-    // i), as j (in increasing slot order), and its wall slots.
+    // i), as j (in increasing slot order), and its wall slots. Built on all threads: a
+    // slugging bed rebuilds its lists every few steps.
     void rebuild_indices() {
-        const std::size_t n = size();
-        pair_first_.assign(n + 1, 0);
-        j_first_.assign(n + 1, 0);
-        wall_first_.assign(n + 1, 0);
-        for (std::size_t k = 0; k < pair_key_.size(); ++k) {
-            ++pair_first_[pair_i(k) + 1];
-            ++j_first_[pair_j(k) + 1];
+        const auto n = static_cast<std::uint32_t>(size());
+        const int threads = parallel() ? omp_get_max_threads() : 1;
+        first_slots(pair_key_, n, pair_first_);
+        first_slots(wall_key_, n, wall_first_);
+        // j's slots: a counting sort by j, each thread counting and then placing its own range
+        // of slots, so that each j's slots stay in increasing order.
+        const auto slots = static_cast<std::int64_t>(pair_key_.size());
+        std::vector<std::vector<std::uint32_t>> next(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+        {
+            auto& mine = next[static_cast<std::size_t>(omp_get_thread_num())];
+            mine.assign(n, 0);
+            const auto [begin, end] = thread_range(slots);
+            for (std::int64_t k = begin; k < end; ++k)
+                ++mine[pair_j(k)];
         }
-        for (std::size_t k = 0; k < wall_key_.size(); ++k)
-            ++wall_first_[wall_particle(k) + 1];
-        for (std::size_t p = 0; p < n; ++p) {
-            pair_first_[p + 1] += pair_first_[p];
-            j_first_[p + 1] += j_first_[p];
-            wall_first_[p + 1] += wall_first_[p];
+        j_first_.resize(n + std::size_t{1});
+        std::uint32_t placed = 0;
+        for (std::uint32_t p = 0; p < n; ++p) {
+            j_first_[p] = placed;
+            for (auto& mine : next) {
+                const std::uint32_t count = mine[p];
+                mine[p] = placed;
+                placed += count;
+            }
         }
+        j_first_[n] = placed;
         j_slots_.resize(pair_key_.size());
-        std::vector<std::uint32_t> next(j_first_.begin(), j_first_.end() - 1);
-        for (std::size_t k = 0; k < pair_key_.size(); ++k)
-            j_slots_[next[pair_j(k)]++] = static_cast<std::uint32_t>(k);
+#pragma omp parallel num_threads(threads)
+        {
+            auto& mine = next[static_cast<std::size_t>(omp_get_thread_num())];
+            const auto [begin, end] = thread_range(slots);
+            for (std::int64_t k = begin; k < end; ++k)
+                j_slots_[mine[pair_j(k)]++] = static_cast<std::uint32_t>(k);
+        }
+    }
+    // first[p] = the first of the sorted keys whose upper half (the particle) is >= p, for
+    // p = 0..n: particle p's slots are [first[p], first[p + 1]).
+    void first_slots(const std::vector<std::uint64_t>& keys, std::uint32_t n,
+                     std::vector<std::uint32_t>& first) const {
+        first.resize(n + std::size_t{1});
+        const auto slots = static_cast<std::int64_t>(keys.size());
+        // Slot k is the first of the particles after slot k - 1's up to its own.
+#pragma omp parallel for schedule(static) if (parallel())
+        for (std::int64_t k = 0; k <= slots; ++k) {
+            const std::uint32_t from =
+                k == 0 ? 0 : static_cast<std::uint32_t>(keys[k - 1] >> 32) + 1;
+            const std::uint32_t to = k == slots ? n : static_cast<std::uint32_t>(keys[k] >> 32);
+            for (std::uint32_t p = from; p <= to; ++p)
+                first[p] = static_cast<std::uint32_t>(k);
+        }
     }
 
     void compute_forces(const cohesive::SinteringStep& sintering);
@@ -605,6 +668,8 @@ private:
     // contact slots, sorted by key = (i << 32) | j, and (particle << 32) | wall
     std::vector<std::uint64_t> pair_key_, wall_key_;
     std::vector<History> pair_history_, wall_history_;
+    // The history arrays the last merge swapped out: the next merge fills them (merge()).
+    std::vector<History> pair_spare_, wall_spare_;
     // What each slot put on its particles in the last step. One record per slot: the gather
     // reads a pair's force with i's or j's torque from one place (0.97x at 14 000 particles,
     // 1.05x at 150 000, where the reads by j miss the cache; docs/performance.md, safire-dem).
@@ -757,55 +822,67 @@ std::vector<std::uint64_t> Engine<Dim, Law>::pairs_within_cutoff(std::span<const
         }
         mine.resize(kept);
     }
-    std::vector<std::uint64_t> keys;
-    for (auto& f : found) {
-        keys.insert(keys.end(), f.begin(), f.end());
-        f = {}; // freed before the merge allocates (peak memory)
-    }
-    return keys;
+    return concatenated(std::move(found));
 }
 
 template <int Dim, class Law>
 std::vector<std::uint64_t> Engine<Dim, Law>::walls_within_cutoff(std::span<const Vec> x) const {
-    std::vector<std::uint64_t> keys;
-    for (std::size_t p = 0; p < size(); ++p)
-        for (std::size_t w = 0; w < config_.walls.size(); ++w) {
-            const auto& wall = config_.walls[w];
-            if ((x[p] - wall.point).dot(wall.normal) - r_[p] < wall_reach_ + config_.skin)
-                keys.push_back(key(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)));
-        }
-    return keys;
+    const int threads = parallel() ? omp_get_max_threads() : 1;
+    std::vector<std::vector<std::uint64_t>> found(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+        auto& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+        const auto [begin, end] = thread_range(static_cast<std::int64_t>(size()));
+        for (std::int64_t p = begin; p < end; ++p)
+            for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+                const auto& wall = config_.walls[w];
+                if ((x[p] - wall.point).dot(wall.normal) - r_[p] < wall_reach_ + config_.skin)
+                    mine.push_back(
+                        key(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(w)));
+            }
+    }
+    return concatenated(std::move(found));
 }
 
 template <int Dim, class Law>
 void Engine<Dim, Law>::rebuild(bool renumber) {
     // A particle that moved far enough to ask for new lists may have left the box (a wall
-    // holds a particle only while it overlaps it): checked here, once per rebuild.
-    for (std::size_t p = 0; p < size(); ++p) {
-        if (!std::isfinite(x_[p].squaredNorm()))
-            fail_non_finite(static_cast<std::int64_t>(p));
-        check_inside(p, x_[p], r_[p], Inside::centre);
+    // holds a particle only while it overlaps it): checked here, once per rebuild. The first
+    // one is reported.
+    const std::int64_t n = size();
+    std::int64_t outside = n;
+#pragma omp parallel for schedule(static) reduction(min : outside) if (parallel())
+    for (std::int64_t p = 0; p < n; ++p)
+        if (!inside(x_[p], r_[p], Inside::centre) && p < outside)
+            outside = p;
+    if (outside < n) {
+        if (!std::isfinite(x_[outside].squaredNorm()))
+            fail_non_finite(outside);
+        check_inside(static_cast<std::size_t>(outside), x_[outside], r_[outside], Inside::centre);
     }
     if (renumber)
         sort_along_cells();
     size_reach();
     // A dropped slot's gap is beyond reach >= h_c: the last update ruptures its bridge.
-    merge(pairs_within_cutoff(x_), pair_key_, pair_history_, [&](std::uint64_t k, History& h) {
-        if constexpr (liquid) {
-            const auto i = static_cast<std::uint32_t>(k >> 32), j = static_cast<std::uint32_t>(k);
-            if (bridged(h))
-                particle_law_.update(contact_between(i, j), h, films_, i, j);
-        }
-    });
-
-    merge(walls_within_cutoff(x_), wall_key_, wall_history_, [&](std::uint64_t k, History& h) {
-        if constexpr (liquid) {
-            const auto p = static_cast<std::uint32_t>(k >> 32);
-            if (bridged(h))
-                wall_law_.update(contact_with_wall(p, static_cast<std::uint32_t>(k)), h, films_, p,
-                                 cohesive::LiquidFilms::no_particle);
-        }
-    });
+    // (The drops are a liquid law's only: merge() calls them for no other.)
+    merge(pairs_within_cutoff(x_), pair_key_, pair_history_, pair_spare_,
+          [&](std::uint64_t k, History& h) {
+              if constexpr (liquid) {
+                  const auto i = static_cast<std::uint32_t>(k >> 32);
+                  const auto j = static_cast<std::uint32_t>(k);
+                  if (bridged(h))
+                      particle_law_.update(contact_between(i, j), h, films_, i, j);
+              }
+          });
+    merge(walls_within_cutoff(x_), wall_key_, wall_history_, wall_spare_,
+          [&](std::uint64_t k, History& h) {
+              if constexpr (liquid) {
+                  const auto p = static_cast<std::uint32_t>(k >> 32);
+                  if (bridged(h))
+                      wall_law_.update(contact_with_wall(p, static_cast<std::uint32_t>(k)), h,
+                                       films_, p, cohesive::LiquidFilms::no_particle);
+              }
+          });
 
     x_reference_ = x_;
     ++rebuilds_;
