@@ -12,6 +12,8 @@
 //   3. every pair and wall contact computes its force into its own slot (in parallel);
 //   4. every particle gathers its slots in a fixed order, then v += dt/2 a, w += dt/2 alpha.
 // Nothing depends on the order threads finish in: a run is bit-identical for any thread count.
+// Steps 3 and 4 split their slots and particles into contiguous ranges whose times the threads
+// measure and even out (balanced_ranges.hpp); which thread computes a slot changes no bit.
 //
 // Bridges (a law with a LiquidBridge or SolidBridge part, bridge_parts.hpp):
 //   - liquid: the engine holds the particles' films (LiquidFilms, filled by wet()); every pair
