@@ -126,8 +126,11 @@ TEST_CASE("table: the prepared force is the table's interpolation, across its bo
             CHECK(at_fold > 0.0);
             CHECK(at_fold ==
                   Approx(model.force_hat(g, p, std::nextafter(last, 0.0))).epsilon(1e-7));
+            // In overlap and at contact (the table's shortcut there), then anywhere up to and
+            // beyond rupture.
             for (int n = 0; n < 8; ++n) {
-                const double h = (n == 0 ? -0.01 : 1.02 * unit(rng)) * p.rupture_gap_hat;
+                const double at_start[] = {-0.01, 0.0};
+                const double h = (n < 2 ? at_start[n] : 1.02 * unit(rng)) * p.rupture_gap_hat;
                 const double prepared = model.force_hat(g, p, h);
                 const double expected = reference(t, t.force, v, theta, h);
                 CHECK(prepared == model.force_hat(g, v, theta, h));

@@ -170,23 +170,31 @@ private:
         const double hc = p.rupture_gap_hat;
         if (gap_hat >= hc)
             return 0.0;
+        const int nq = t.gap.count, next_angle = nq, next_volume = t.angle.count * nq;
+        const auto across_cell = [&](const auto& along_gap) {
+            const double low =
+                along_gap(0) + p.angle_weight * (along_gap(next_angle) - along_gap(0));
+            const double high =
+                along_gap(next_volume) +
+                p.angle_weight * (along_gap(next_volume + next_angle) - along_gap(next_volume));
+            return low + p.volume_weight * (high - low);
+        };
+        // In contact (h^ <= 0, most of a packed wet bed's bridges) q = 0 is the rows' first
+        // node, where the cubic's weights are exactly 1, 0, 0, 0: the same value without the
+        // division, the two square roots and 12 of the 16 reads.
+        if (!(gap_hat > 0.0))
+            return across_cell([&](int offset) { return values[p.first + offset]; });
         // A division, not a prepared reciprocal: 1 / h_c^ in Prepared would bring padding into
         // the wet contact history (after Prepared's int, before the 16-byte aligned spring),
         // and padding carries stray bytes into a state file, different from run to run (the
         // restart test compares files).
-        const double u = gap_hat > 0.0 ? gap_hat / hc : 0.0;
+        const double u = gap_hat / hc;
         const auto sq = bridge_table::cubic(t.gap, std::sqrt(u / (1.0 + std::sqrt(1.0 - u))));
-        const int nq = t.gap.count, next_angle = nq, next_volume = t.angle.count * nq;
-        const auto along_gap = [&](int offset) {
+        return across_cell([&](int offset) {
             const double* r = values + p.first + offset + sq.first;
             return sq.weight[0] * r[0] + sq.weight[1] * r[1] + sq.weight[2] * r[2] +
                    sq.weight[3] * r[3];
-        };
-        const double low = along_gap(0) + p.angle_weight * (along_gap(next_angle) - along_gap(0));
-        const double high =
-            along_gap(next_volume) +
-            p.angle_weight * (along_gap(next_volume + next_angle) - along_gap(next_volume));
-        return low + p.volume_weight * (high - low);
+        });
     }
 
     // h_c^ at (ln V^, theta), bicubic.
