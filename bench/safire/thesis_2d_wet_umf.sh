@@ -3,18 +3,23 @@
 # 3.28: 0.8 m/s at V^ = 1e-2 against 0.68 m/s dry): `safire umf` of
 # examples/safire/gas/scenes/thesis_2d_porous_wet.toml (porous plate, 0.5 s hold at 1.2 m/s, 6 s
 # ramp to zero, as the dry thesis_2d_porous.toml) for every V^:theta (deg) of CASES (default
-# "1e-2:0 1e-4:0"), all from one settled bed, two runs at a time on one thread each. A long-run
-# target (about 15 minutes per pair on 2 idle cores), not in ctest; docs/validation.md,
-# safire-gas, "u_mf of the wet 2D bed".
-#   bench/safire/thesis_2d_wet_umf.sh SAFIRE OUT_DIR
+# "1e-2:0 1e-4:0"), all from one settled bed, two runs at a time on one thread each. SEED (default
+# 1, the scene's) is the settling's insertion seed: another seed gives another packing, the
+# replicate that says how far a u_mf moves with the packing alone. A long-run target (about 10
+# minutes per pair on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "u_mf of the
+# wet 2D bed".
+#   [CASES="1e-2:0 ..."] [SEED=n] bench/safire/thesis_2d_wet_umf.sh SAFIRE OUT_DIR
 # OUT_DIR/wet_V_T.json holds each run's summary, OUT_DIR/results_wet_umf.md the table.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 safire=$(realpath "$1")
 out=$(mkdir -p "$2" && cd "$2" && pwd)
 cases=${CASES:-1e-2:0 1e-4:0}
-scene=$root/examples/safire/gas/scenes/thesis_2d_porous_wet.toml
-name=$(basename "$scene" .toml)
+seed=${SEED:-1}
+source_scene=$root/examples/safire/gas/scenes/thesis_2d_porous_wet.toml
+name=$(basename "$source_scene" .toml)
+scene=$out/${name}_seed.toml
+sed "s|^seed = [^#]*|seed = $seed |" "$source_scene" > "$scene"
 sed "s|^directory = .*|directory = \"$out/$name\"|" "$scene" > "$out/$name.toml"
 [ -f "$out/$name/settled.bed" ] ||
     "$safire" settle "$out/$name.toml" --threads 2 --json > "$out/${name}_settle.json"
@@ -34,10 +39,10 @@ umf() {
 # shellcheck disable=SC2086 # one argument per case
 two_at_a_time umf $cases
 {
-    echo "| V^ | theta (deg) | u_mf (m/s) | u_mf / Wen-Yu | plateau dp (Pa) | weight (Pa) | packed bins | liquid start / end (m^3) | wall s |"
-    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    echo "| seed | V^ | theta (deg) | u_mf (m/s) | u_mf / Wen-Yu | plateau dp (Pa) | weight (Pa) | packed bins | liquid start / end (m^3) | wall s |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     for c in $cases; do
-        jq -r --arg v "${c%:*}" --arg t "${c#*:}" '"| \($v) | \($t) | \(.umf) | \(.umf_over_wen_yu) | \(.plateau_pressure_drop) | \(.bed_weight_per_area) | \(.packed_bins_fitted) | \(.liquid_volume_at_start) / \(.liquid_volume_at_end) | \(.wall_time) |"' \
+        jq -r --arg s "$seed" --arg v "${c%:*}" --arg t "${c#*:}" '"| \($s) | \($v) | \($t) | \(.umf) | \(.umf_over_wen_yu) | \(.plateau_pressure_drop) | \(.bed_weight_per_area) | \(.packed_bins_fitted) | \(.liquid_volume_at_start) / \(.liquid_volume_at_end) | \(.wall_time) |"' \
             "$out/wet_${c%:*}_${c#*:}.json"
     done
 } > "$out/results_wet_umf.md"
