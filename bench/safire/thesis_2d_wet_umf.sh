@@ -5,7 +5,8 @@
 # ramp to zero, as the dry thesis_2d_porous.toml) for every V^:theta (deg) of CASES (default
 # "1e-2:0 1e-4:0"), all from one settled bed, two runs at a time on one thread each. SEED (default
 # 1, the scene's) is the settling's insertion seed: another seed gives another packing, the
-# replicate that says how far a u_mf moves with the packing alone. A long-run target (about 10
+# replicate that says how far a u_mf moves with the packing alone (one OUT_DIR per seed: a settled
+# bed found there is reused). A long-run target (about 10
 # minutes per pair on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "u_mf of the
 # wet 2D bed".
 #   [CASES="1e-2:0 ..."] [SEED=n] bench/safire/thesis_2d_wet_umf.sh SAFIRE OUT_DIR
