@@ -6,9 +6,8 @@
 # "1e-2:0 1e-4:0"), all from one settled bed, two runs at a time on one thread each. SEED (default
 # 1, the scene's) is the settling's insertion seed: another seed gives another packing, the
 # replicate that says how far a u_mf moves with the packing alone (one OUT_DIR per seed: a settled
-# bed found there is reused). A long-run target (about 10
-# minutes per pair on 2 idle cores), not in ctest; docs/validation.md, safire-gas, "u_mf of the
-# wet 2D bed".
+# bed found there is reused). A long-run target (about 10 minutes per pair on 2 idle cores), not
+# in ctest; docs/validation.md, safire-gas, "u_mf of the wet 2D bed".
 #   [CASES="1e-2:0 ..."] [SEED=n] bench/safire/thesis_2d_wet_umf.sh SAFIRE OUT_DIR
 # OUT_DIR/wet_V_T.json holds each run's summary, OUT_DIR/results_wet_umf.md the table.
 set -euo pipefail
@@ -17,11 +16,11 @@ safire=$(realpath "$1")
 out=$(mkdir -p "$2" && cd "$2" && pwd)
 cases=${CASES:-1e-2:0 1e-4:0}
 seed=${SEED:-1}
-source_scene=$root/examples/safire/gas/scenes/thesis_2d_porous_wet.toml
-name=$(basename "$source_scene" .toml)
-scene=$out/${name}_seed.toml
-sed "s|^seed = [^#]*|seed = $seed |" "$source_scene" > "$scene"
-sed "s|^directory = .*|directory = \"$out/$name\"|" "$scene" > "$out/$name.toml"
+scene=$root/examples/safire/gas/scenes/thesis_2d_porous_wet.toml
+name=$(basename "$scene" .toml)
+# Only the settling reads the seed; the cases start from the bed it leaves.
+sed "s|^seed = [^#]*|seed = $seed |; s|^directory = .*|directory = \"$out/$name\"|" "$scene" \
+    > "$out/$name.toml"
 [ -f "$out/$name/settled.bed" ] ||
     "$safire" settle "$out/$name.toml" --threads 2 --json > "$out/${name}_settle.json"
 
