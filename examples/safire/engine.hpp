@@ -630,12 +630,24 @@ private:
     // flattened so that everything it calls is inlined (core/inline.hpp).
     COHESIVE_FLATTEN void pair_slot_force(std::int64_t k, double dt,
                                           const cohesive::SinteringStep& sintering);
+    // The liquid laws' parallel pass over a slot: true if its bridge may form or rupture in
+    // this step (a candidate, left for the serial pass); otherwise its force, from the same
+    // loads of positions and history.
+    COHESIVE_FLATTEN bool
+    pair_force_unless_candidate(std::int64_t k, double dt,
+                                const cohesive::SinteringStep& sintering) requires liquid;
     COHESIVE_FLATTEN void wall_slot_force(std::int64_t k, double dt,
                                           const cohesive::SinteringStep& sintering);
     // Liquid laws: every slot's force, with the bridges that form or rupture updated first,
     // serially in slot order (see the top).
     void forces_and_liquid_bridges(double dt,
                                    const cohesive::SinteringStep& sintering) requires liquid;
+    void clear_pair_slot(std::int64_t k) {
+        pair_history_[k] = History{};
+        pair_out_[k] = PairOut{};
+    }
+    void pair_interaction(std::int64_t k, std::uint32_t i, std::uint32_t j, double dt,
+                          const cohesive::SinteringStep& sintering);
     void restore_films(const std::vector<Units>& units, double quantum) requires liquid;
 
     void gather(std::int64_t p) {
@@ -1048,11 +1060,15 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
     // of the rest. Its history is that of no contact and no bridge (the law would reset it so,
     // but for the energy a rupture released, which is not read here).
     const double touch = r_[i] + r_[j];
-    if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch) {
-        pair_history_[k] = History{};
-        pair_out_[k] = PairOut{};
-        return;
-    }
+    if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch)
+        clear_pair_slot(k);
+    else
+        pair_interaction(k, i, j, dt, sintering);
+}
+
+template <int Dim, class Law>
+void Engine<Dim, Law>::pair_interaction(std::int64_t k, std::uint32_t i, std::uint32_t j, double dt,
+                                        const cohesive::SinteringStep& sintering) {
     const auto c = contact_between(i, j);
     const auto out = particle_law_.interact(c, pair_history_[k], dt);
     if constexpr (solid)
@@ -1085,13 +1101,36 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
     wall_out_[k] = WallOut{out.force, out.torque_i};
 }
 
+// A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: a slot clearly outside both
+// cannot change (the margin keeps the test conservative; the part decides on the exact gap).
+// The outcome is pair_slot_force's for every slot that is not a candidate: one without a bridge
+// is then apart, and one with a bridge is computed.
+template <int Dim, class Law>
+bool Engine<Dim, Law>::pair_force_unless_candidate(
+    std::int64_t k, double dt, const cohesive::SinteringStep& sintering) requires liquid {
+    const std::uint32_t i = pair_i(k), j = pair_j(k);
+    const auto& bridge = std::get<BridgeParts<Law>::liquid_index>(pair_history_[k].parts);
+    const double touch = r_[i] + r_[j], distance2 = (x_[j] - x_[i]).squaredNorm();
+    const double margin = 1e-9 * touch;
+    if (bridge.bridged()) {
+        const double held = touch + bridge.rupture_gap - margin;
+        if (distance2 >= held * held)
+            return true;
+        pair_interaction(k, i, j, dt, sintering);
+        return false;
+    }
+    if (distance2 <= (touch + margin) * (touch + margin))
+        return true;
+    clear_pair_slot(k);
+    return false;
+}
+
 template <int Dim, class Law>
 void Engine<Dim, Law>::forces_and_liquid_bridges(
     double dt, const cohesive::SinteringStep& sintering) requires liquid {
     constexpr std::size_t part = BridgeParts<Law>::liquid_index;
-    // A bridge forms only at gap <= 0 and ruptures only at gap >= h_c: the slots clearly outside
-    // both cannot change (the margin keeps the test conservative; the part decides on the exact
-    // gap), and their forces are computed at once, in parallel. The others, the candidates, are
+    // The slots whose bridges cannot change in this step (pair_force_unless_candidate) have
+    // their forces computed at once, in parallel. The others, the candidates, are
     // set aside in slot order (each thread's in its contiguous range), then updated serially, as
     // the films they share require, each followed by its force. A slot's force reads only its
     // own history, so this is the order "update every slot, then every force" to the bit, in
@@ -1104,14 +1143,7 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
     // films are empty or spent (a wet scene settling dry: every touching pair a candidate)
     // computes its contacts on one thread.
     constexpr std::uint32_t filmless = std::uint32_t{1} << 31, slot = filmless - 1;
-    const auto pair_may_change = [&](std::int64_t k) {
-        const std::uint32_t i = pair_i(k), j = pair_j(k);
-        const auto& bridge = std::get<part>(pair_history_[k].parts);
-        const double touch = r_[i] + r_[j], distance2 = (x_[j] - x_[i]).squaredNorm();
-        const double margin = 1e-9 * touch, held = touch + bridge.rupture_gap - margin;
-        return bridge.bridged() ? distance2 >= held * held
-                                : distance2 <= (touch + margin) * (touch + margin);
-    };
+    // The walls' form of pair_force_unless_candidate's test (wall slots are few: not fused).
     const auto wall_may_change = [&](std::int64_t k) {
         const std::uint32_t p = wall_particle(k);
         const auto& bridge = std::get<part>(wall_history_[k].parts);
@@ -1147,13 +1179,10 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         my_walls.clear();
         // The candidates stay in slot order: the ranges are contiguous and in thread order.
         pair_ranges_.run_mine([&](std::int64_t begin, std::int64_t end) {
-            for (std::int64_t k = begin; k < end; ++k) {
-                if (pair_may_change(k))
+            for (std::int64_t k = begin; k < end; ++k)
+                if (pair_force_unless_candidate(k, dt, sintering))
                     my_pairs.push_back(static_cast<std::uint32_t>(k) |
                                        (pair_filmless(k) ? filmless : 0));
-                else
-                    pair_slot_force(k, dt, sintering);
-            }
         });
         const auto [wall_begin, wall_end] = thread_range(walls);
         for (std::int64_t k = wall_begin; k < wall_end; ++k) {
