@@ -7,10 +7,13 @@
 # asperities of 10 um, "smooth" one neck of the sphere's curvature, 100 um, as Fig. 3.41;
 # PLACEMENT is gas.nozzle_placement, "even" when left out, or "cells"), each from the
 # scene's settled bed, two runs at a time on one thread each, with a checkpoint every 0.5 s
-# (`safire run OUT_DIR/NAME.toml --restart --duration T` carries a case on). A long-run target
-# (9-12 wall minutes per simulated second on 2 idle cores), not in ctest; docs/validation.md,
-# safire-wet, "Day 16" and "Day 17".
-#   bench/safire/thesis_solid_walls.sh SAFIRE OUT_DIR
+# (`safire run OUT_DIR/NAME.toml --restart --duration T` carries a case on). SEED (default 1,
+# the scene's) is the settling's insertion seed: another seed gives another packing, to tell a
+# trend from one packing's chance (one OUT_DIR per seed: the settled bed is reused). A long-run
+# target (9-12 wall minutes per simulated second on 2 idle cores), not in ctest;
+# docs/validation.md, safire-wet, "Day 16" and "Day 17".
+#   [CASES="sinter:rough ..."] [DURATION=3] [SEED=n] \
+#       bench/safire/thesis_solid_walls.sh SAFIRE OUT_DIR
 # OUT_DIR/NAME.json holds each run's summary, OUT_DIR/results_solid_walls.md the table per
 # 0.5 s window, OUT_DIR/solid_walls_pressure_drop.png the drops over time (as Fig. 3.42). A
 # case whose complete summary is already in OUT_DIR is not run again.
@@ -20,9 +23,12 @@ safire=$(realpath "$1")
 out=$(mkdir -p "$2" && cd "$2" && pwd)
 cases=${CASES:-sinter:rough sinter:smooth}
 duration=${DURATION:-3}
+seed=${SEED:-1}
 base=thesis_solid_1273k
 scene=$root/examples/safire/scenes/$base.toml
-sed "s|^directory = .*|directory = \"$out/$base\"|" "$scene" > "$out/$base.toml"
+# Only the settling reads the seed; the cases start from the bed it leaves.
+sed "s|^seed = [^#]*|seed = $seed |; s|^directory = .*|directory = \"$out/$base\"|" "$scene" \
+    > "$out/$base.toml"
 [ -f "$out/$base/settled.bed" ] ||
     "$safire" settle "$out/$base.toml" --threads 2 --json > "$out/${base}_settle.json"
 
