@@ -33,6 +33,7 @@
 //
 // This header holds the configuration and the class. The members defined out of the class are
 // grouped by job, in headers included at its end:
+//   engine_energy.hpp     the energy balance of tracked steps;
 //   engine_forces.hpp     the step, the force pass over the slots and the gather (1, 3, 4);
 //   engine_neighbors.hpp  the lists: the search, the rebuild and its merge of the histories,
 //                         the renumbering along the cells, the slots' indices per particle (2);
@@ -42,6 +43,7 @@
 
 #include "balanced_ranges.hpp"
 #include "bridge_parts.hpp"
+#include "energy_balance.hpp"
 #include "errors.hpp"
 
 #include <cohesive/core/contact.hpp>
@@ -274,6 +276,22 @@ public:
         }
         return e;
     }
+    // Gravity's potential energy of the particles, -sum m g.x (J).
+    double potential_energy() const;
+
+    // ---- energy bookkeeping -------------------------------------------------------------
+    // Books the energy balance (energy_balance.hpp) of the steps after the next one, whose end
+    // is the balance's start. While tracking, every slot of the lists is handed to the law,
+    // touching or not, so that the energy a contact frees as it ends (a bridge's rupture, a
+    // neck's fracture) is read and booked; that changes no bit of the run. Not saved in
+    // checkpoints: a restarted run balances from its restart.
+    void track_energy() {
+        tracking_ = true;
+        baseline_due_ = true;
+    }
+    bool tracking_energy() const { return tracking_; }
+    // The balance so far, ending at the present state.
+    EnergyBalance energy_balance() const;
 
     // ---- bridges ------------------------------------------------------------------------
     // Live bridges (liquid) or bonds (solid), pair and wall slots; 0 for a dry law.
@@ -553,6 +571,18 @@ private:
 
     void gather(std::int64_t p);
 
+    // Energy tracking: the slots' booked energies (the force pass writes them), the work of the
+    // external forces over the step's move, and the step's sums into the balance.
+    struct SlotEnergy {
+        double stored = 0.0, dissipated = 0.0; // (J)
+    };
+    void book_slot(SlotEnergy& slot, const auto& interaction) {
+        if (tracking_)
+            slot = {interaction.stored_energy, interaction.dissipated_energy};
+    }
+    void book_external_work(double dt);
+    void book_step_energy();
+
     Law particle_law_, wall_law_;
     EngineConfig<Dim> config_;
 
@@ -607,6 +637,11 @@ private:
         double growth_time = 0.0;                  // sum of C(T) dt since the last rebuild
     };
     NeckLimits necks_;
+
+    bool tracking_ = false, baseline_due_ = false;
+    std::vector<SlotEnergy> pair_energy_, wall_energy_;
+    double dropped_dissipated_ = 0.0; // by the slots a rebuild dropped in this step (J)
+    EnergyBalance balance_;
 };
 
 } // namespace safire
@@ -614,6 +649,7 @@ private:
 // The members defined out of the class, by job (see the top). Out of the class, the inner loops
 // are compiled once per law, where engine_instances.hpp instantiates the engines; the members
 // marked inline there are those any caller may compile. Each header includes this one first.
+#include "engine_energy.hpp"
 #include "engine_forces.hpp"
 #include "engine_liquid.hpp"
 #include "engine_neighbors.hpp"

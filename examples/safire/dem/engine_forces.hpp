@@ -20,6 +20,8 @@ void Engine<Dim, Law>::step() {
         x_[p] += dt * v_[p];
         moved2 = std::max(moved2, (x_[p] - x_reference_[p]).squaredNorm());
     }
+    if (tracking_)
+        book_external_work(dt);
     time_ += dt;
     ++steps_;
     const bool renumber = config_.sort_every > 0 && steps_ % config_.sort_every == 0;
@@ -44,6 +46,8 @@ void Engine<Dim, Law>::step() {
     gather_ranges_.rebalance();
     if (bad < n)
         fail_non_finite(bad);
+    if (tracking_)
+        book_step_energy();
 }
 
 template <int Dim, class Law>
@@ -68,6 +72,10 @@ template <int Dim, class Law>
 void Engine<Dim, Law>::compute_forces(const cohesive::SinteringStep& sintering) {
     const double dt = config_.step;
     necks_.growth_time += sintering.coefficient * dt;
+    if (tracking_) {
+        pair_energy_.resize(pair_key_.size());
+        wall_energy_.resize(wall_key_.size());
+    }
     if constexpr (liquid) {
         forces_and_liquid_bridges(dt, sintering);
     } else {
@@ -96,9 +104,9 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
     const std::uint32_t i = pair_i(k), j = pair_j(k);
     // Without a bridge (always, for a dry law) a slot acts only in contact: skip the geometry
     // of the rest. Its history is that of no contact and no bridge (the law would reset it so,
-    // but for the energy a rupture released, which is not read here).
+    // but for the energy a rupture released, which is read only while tracking energy).
     const double touch = r_[i] + r_[j];
-    if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch)
+    if (!tracking_ && !bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch)
         clear_pair_slot(k);
     else
         pair_interaction(k, i, j, dt, sintering);
@@ -113,13 +121,14 @@ void Engine<Dim, Law>::pair_interaction(std::int64_t k, std::uint32_t i, std::ui
         if (sintering.temperature > 0.0)
             particle_law_.update(c, pair_history_[k], sintering, out);
     pair_out_[k] = PairOut{out.force, out.torque_i, out.torque_j};
+    book_slot(pair_energy_[k], out);
 }
 
 template <int Dim, class Law>
 void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
                                        const cohesive::SinteringStep& sintering) {
     const auto c = wall_contact(k);
-    if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
+    if (!tracking_ && !bridged(wall_history_[k]) && c.gap >= 0.0) {
         wall_history_[k] = History{};
         wall_out_[k] = WallOut{};
         return;
@@ -137,6 +146,7 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
                 open ? cohesive::SinteringStep{dt, sintering.temperature, 0.0} : sintering, out);
         }
     wall_out_[k] = WallOut{out.force, out.torque_i};
+    book_slot(wall_energy_[k], out);
 }
 
 template <int Dim, class Law>

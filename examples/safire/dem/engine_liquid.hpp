@@ -27,7 +27,10 @@ bool Engine<Dim, Law>::pair_force_unless_candidate(
     }
     if (distance2 <= (touch + margin) * (touch + margin))
         return true;
-    clear_pair_slot(k);
+    if (tracking_)
+        pair_interaction(k, i, j, dt, sintering);
+    else
+        clear_pair_slot(k);
     return false;
 }
 

@@ -105,17 +105,26 @@ void Engine<Dim, Law>::rebuild(bool renumber) {
               if constexpr (liquid) {
                   const auto i = static_cast<std::uint32_t>(k >> 32);
                   const auto j = static_cast<std::uint32_t>(k);
-                  if (bridged(h))
-                      particle_law_.update(contact_between(i, j), h, films_, i, j);
+                  if (bridged(h)) {
+                      const auto c = contact_between(i, j);
+                      particle_law_.update(c, h, films_, i, j);
+                      if (tracking_) // the energy the rupture freed
+                          dropped_dissipated_ +=
+                              particle_law_.interact(c, h, config_.step).dissipated_energy;
+                  }
               }
           });
     merge(walls_within_cutoff(x_), wall_key_, wall_history_, wall_spare_,
           [&](std::uint64_t k, History& h) {
               if constexpr (liquid) {
                   const auto p = static_cast<std::uint32_t>(k >> 32);
-                  if (bridged(h))
-                      wall_law_.update(contact_with_wall(p, static_cast<std::uint32_t>(k)), h,
-                                       films_, p, cohesive::LiquidFilms::no_particle);
+                  if (bridged(h)) {
+                      const auto c = contact_with_wall(p, static_cast<std::uint32_t>(k));
+                      wall_law_.update(c, h, films_, p, cohesive::LiquidFilms::no_particle);
+                      if (tracking_)
+                          dropped_dissipated_ +=
+                              wall_law_.interact(c, h, config_.step).dissipated_energy;
+                  }
               }
           });
 

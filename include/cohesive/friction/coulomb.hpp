@@ -161,6 +161,7 @@ public:
             }
         }
         const double stored_before = k > 0.0 ? detail::squared_norm(spring) / (2.0 * k) : 0.0;
+        const Spring<Dim> spring_before = spring;
         // 3. increment.
         spring -= k * dt * vt;
         // 4. dashpot and the Coulomb limit.
@@ -182,8 +183,15 @@ public:
         r.force = detail::spring_vector<Dim>(force, normal);
         r.elastic = detail::spring_vector<Dim>(spring, normal);
         r.stored_energy = k > 0.0 ? detail::squared_norm(spring) / (2.0 * k) : 0.0;
-        // Work done on the contact by the particles this step, less what it now stores.
-        r.dissipated_energy += -detail::inner(force, vt) * dt - (r.stored_energy - stored_before);
+        // Work done on the contact by the particles this step, less what it now stores. The
+        // spring's force counts at its mean over the step (the trapezoidal rule: exact for a
+        // spring that sticks, and the mean of the step's two forces that velocity Verlet
+        // applies); the dashpot's at the step's end. With the end force alone, a sticking
+        // spring would book k dt^2 |v_t|^2 / 2 a step as dissipated: pi^2 / N of the energy of
+        // a contact lasting N steps.
+        const Spring<Dim> mean_force = 0.5 * (spring_before + spring) + (force - spring);
+        r.dissipated_energy +=
+            -detail::inner(mean_force, vt) * dt - (r.stored_energy - stored_before);
         return r;
     }
 
