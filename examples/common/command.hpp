@@ -3,6 +3,7 @@
 // parsing with one-line errors (exit status 2), and output as a readable table or as JSON.
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
@@ -97,6 +98,10 @@ class Report {
 public:
     void add(const std::string& key, double value, const std::string& unit = "") {
         entries_.push_back({key, number(value), unit, std::isnan(value)});
+    }
+    // Every digit (a count, or the liquid's units: a double's 10 digits would round them).
+    void add_integer(const std::string& key, std::int64_t value) {
+        entries_.push_back({key, std::to_string(value), "", false});
     }
     void add_bool(const std::string& key, bool value) {
         entries_.push_back({key, value ? "true" : "false", "", false});

@@ -22,6 +22,7 @@
 #include "../io/vtk_output.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +42,7 @@ struct BedSummary {
     std::size_t bridges = 0;           // live liquid bridges or necked contacts (walls included)
     double mean_neck_radius = 0.0; // solid: one neck's radius, mean over the necked contacts (m)
     double liquid_volume = 0.0;    // wet: films + bridges (m^3), constant over a run
+    std::int64_t liquid_units = 0; // wet: the same in the engine's integer units
     double bridge_liquid_volume = 0.0; // wet: the particle liquid held by bridges (m^3)
 };
 
@@ -78,6 +80,7 @@ BedSummary summarize(const E& e) {
         s.mean_neck_radius = e.mean_neck_radius();
     if constexpr (E::liquid) {
         s.liquid_volume = liquid_volume(e);
+        s.liquid_units = e.liquid_units();
         s.bridge_liquid_volume = e.films().to_volume(e.bridge_units());
     }
     return s;
@@ -95,7 +98,28 @@ void report_cohesion(Report& r, const E& e, const BedSummary& at_start) {
     if constexpr (E::liquid) {
         r.add("liquid_volume_at_start", at_start.liquid_volume, "m^3");
         r.add("liquid_volume_at_end", liquid_volume(e), "m^3");
+        r.add_integer("liquid_units_at_start", at_start.liquid_units);
+        r.add_integer("liquid_units_at_end", e.liquid_units());
     }
+}
+
+// The energy balance of the tracked steps (Engine::track_energy, dem/energy_balance.hpp): the
+// bed's energy at both ends, the external work (gas drag and pressure gradient), what the
+// contacts dissipated, and the residual E_end - E_start - W + D, also over D.
+template <class E, class Report>
+void report_energy_balance(Report& r, const E& e) {
+    const EnergyBalance b = e.energy_balance();
+    r.add_integer("energy_balance_steps", b.steps);
+    r.add("kinetic_energy_at_start", b.kinetic_at_start, "J");
+    r.add("kinetic_energy_at_end", b.kinetic, "J");
+    r.add("potential_energy_at_start", b.potential_at_start, "J");
+    r.add("potential_energy_at_end", b.potential, "J");
+    r.add("stored_energy_at_start", b.stored_at_start, "J");
+    r.add("stored_energy_at_end", b.stored, "J");
+    r.add("external_work", b.external_work, "J");
+    r.add("dissipated_energy", b.dissipated, "J");
+    r.add("energy_residual", b.residual(), "J");
+    r.add("energy_residual_over_dissipated", b.residual() / b.dissipated);
 }
 
 namespace detail {

@@ -1,4 +1,5 @@
-// `safire run SCENE.toml [--threads T] [--duration D] [--restart] [--json]`: a fluidized-bed
+// `safire run SCENE.toml [--threads T] [--duration D] [--restart] [--energy-balance] [--json]`:
+// a fluidized-bed
 // run (Mikami 1998, 3.3-3.5): the scene's settled bed (`safire settle`) fluidized by the gas of
 // its [gas] table for [run] duration. Leaves in the output directory the bed pressure drop
 // (pressure_drop.csv, pressure_drop.png), gas maps (gas_NNNN.vtk every output.vtk_every;
@@ -8,7 +9,9 @@
 // output.checkpoint_every it saves the particles (checkpoint.state) and the gas
 // (gas_checkpoint.state, gas_state.hpp); --restart continues the last checkpoint to --duration
 // as if the run had not stopped: the same outputs, to the bit, and the summary of the whole run
-// (its wall time and gas share are the restarted part's).
+// (its wall time and gas share are the restarted part's). --energy-balance books the particles'
+// energy over the run (Engine::track_energy; from the restart, for a restarted run) and adds it
+// to the summary.
 
 #include "../dem/engine_variant.hpp"
 #include "../gas/fluidized_bed.hpp"
@@ -38,8 +41,8 @@ std::string numbered(const char* stem, long k, const char* ext) {
 }
 
 std::string run_bed(const std::vector<std::string>& args) {
-    auto [scene, options] =
-        scene_command_line("run", args, {"threads", "duration"}, {"json", "restart"});
+    auto [scene, options] = scene_command_line("run", args, {"threads", "duration"},
+                                               {"json", "restart", "energy-balance"});
     const int threads = apply_threads(options);
     const double duration = options.number("duration", scene.duration);
     if (!(duration > 0.0))
@@ -65,6 +68,10 @@ std::string run_bed(const std::vector<std::string>& args) {
             throw usage_error("option --duration: the checkpoint is at " + std::to_string(t0) +
                               " s already");
         const BedSummary at_start = summarize(engine);
+        const std::size_t particles_at_start = engine.size();
+        const bool energy_balance = options.flag("energy-balance");
+        if (energy_balance)
+            engine.track_energy();
         return gas::with_drag(g, [&](auto drag) {
             gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
             if (restart)
@@ -114,9 +121,12 @@ std::string run_bed(const std::vector<std::string>& args) {
             const double statistics_from = std::max(0.5 * duration, g.start_up_time);
             const auto st = gas::pressure_statistics(bed.samples(), statistics_from, duration);
             Report r;
-            r.add("particles", static_cast<double>(engine.size()));
+            r.add_integer("particles_at_start", static_cast<std::int64_t>(particles_at_start));
+            r.add_integer("particles", static_cast<std::int64_t>(engine.size()));
             r.add_text("contact_law", law_name_of(engine));
             report_cohesion(r, engine, at_start);
+            if (energy_balance)
+                report_energy_balance(r, engine);
             r.add("simulated_time", engine.time(), "s");
             r.add("superficial_velocity", g.superficial_velocity, "m/s");
             r.add("statistics_from", statistics_from, "s");

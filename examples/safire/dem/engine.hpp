@@ -281,10 +281,10 @@ public:
 
     // ---- energy bookkeeping -------------------------------------------------------------
     // Books the energy balance (energy_balance.hpp) of the steps after the next one, whose end
-    // is the balance's start. While tracking, every slot of the lists is handed to the law,
-    // touching or not, so that the energy a contact frees as it ends (a bridge's rupture, a
-    // neck's fracture) is read and booked; that changes no bit of the run. Not saved in
-    // checkpoints: a restarted run balances from its restart.
+    // is the balance's start. Every slot of the lists is booked, touching or not, so that the
+    // energy a contact frees as it ends (a bridge's rupture, a neck's fracture) counts. Tracking
+    // changes no bit of the run and costs a second evaluation of the contact law per slot. Not
+    // saved in checkpoints: a restarted run balances from its restart.
     void track_energy() {
         tracking_ = true;
         baseline_due_ = true;
@@ -571,16 +571,16 @@ private:
 
     void gather(std::int64_t p);
 
-    // Energy tracking: the slots' booked energies (the force pass writes them), the work of the
-    // external forces over the step's move, and the step's sums into the balance.
+    // Energy tracking. The histories are copied before the force pass (a liquid law's
+    // candidates again after their update); after it every slot's interaction is evaluated once
+    // more from its copy, for its energies alone. The force pass itself never reads them, so
+    // the compiler drops their arithmetic there (reading them in the pass cost every run 15 %
+    // more instructions, tracked or not).
     struct SlotEnergy {
         double stored = 0.0, dissipated = 0.0; // (J)
     };
-    void book_slot(SlotEnergy& slot, const auto& interaction) {
-        if (tracking_)
-            slot = {interaction.stored_energy, interaction.dissipated_energy};
-    }
     void book_external_work(double dt);
+    void book_slot_energies();
     void book_step_energy();
 
     Law particle_law_, wall_law_;
@@ -639,7 +639,9 @@ private:
     NeckLimits necks_;
 
     bool tracking_ = false, baseline_due_ = false;
+    std::vector<History> pair_before_, wall_before_; // histories before this step's pass
     std::vector<SlotEnergy> pair_energy_, wall_energy_;
+    SlotEnergy step_energy_;          // the slots' sums in this step (J)
     double dropped_dissipated_ = 0.0; // by the slots a rebuild dropped in this step (J)
     EnergyBalance balance_;
 };

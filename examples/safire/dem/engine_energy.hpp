@@ -27,16 +27,43 @@ void Engine<Dim, Law>::book_external_work(double dt) {
     balance_.external_work += dt * w;
 }
 
-// After the step's force pass: the contacts' stored energy now and what they dissipated in it
-// (the slots dropped at the rebuild included). The first tracked step sets the start.
+// Right after the force pass (the velocities it saw): each slot's interaction again, from the
+// history it started the step with, for its stored and dissipated energy; summed in slot order.
 template <int Dim, class Law>
-void Engine<Dim, Law>::book_step_energy() {
-    SlotEnergy sum;
+void Engine<Dim, Law>::book_slot_energies() {
+    const double dt = config_.step;
+    const auto energy = [](const auto& out) {
+        return SlotEnergy{out.stored_energy, out.dissipated_energy};
+    };
+    const std::int64_t pairs = pair_key_.size(), walls = wall_key_.size();
+    pair_energy_.resize(pair_key_.size());
+    wall_energy_.resize(wall_key_.size());
+#pragma omp parallel if (parallel())
+    {
+#pragma omp for schedule(static) nowait
+        for (std::int64_t k = 0; k < pairs; ++k) {
+            History h = pair_before_[k];
+            pair_energy_[k] = energy(particle_law_.interact(pair_contact(k), h, dt));
+        }
+#pragma omp for schedule(static)
+        for (std::int64_t k = 0; k < walls; ++k) {
+            History h = wall_before_[k];
+            wall_energy_[k] = energy(wall_law_.interact(wall_contact(k), h, dt));
+        }
+    }
+    step_energy_ = SlotEnergy{};
     for (const auto* slots : {&pair_energy_, &wall_energy_})
         for (const SlotEnergy& e : *slots) {
-            sum.stored += e.stored;
-            sum.dissipated += e.dissipated;
+            step_energy_.stored += e.stored;
+            step_energy_.dissipated += e.dissipated;
         }
+}
+
+// At the step's end: the contacts' stored energy now and what they dissipated in the step (the
+// slots dropped at the rebuild included). The first tracked step sets the start.
+template <int Dim, class Law>
+void Engine<Dim, Law>::book_step_energy() {
+    const SlotEnergy sum = step_energy_;
     balance_.stored = sum.stored;
     if (baseline_due_) {
         balance_ = EnergyBalance{};

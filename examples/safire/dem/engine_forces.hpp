@@ -29,6 +29,8 @@ void Engine<Dim, Law>::step() {
     if (renumber || 4.0 * moved2 > config_.skin * config_.skin || necks_outgrow_lists(sintering))
         rebuild(renumber);
     compute_forces(sintering);
+    if (tracking_)
+        book_slot_energies();
     // A particle's gather reads all its slots: a dense region's particles cost more.
     const int threads = parallel() ? omp_get_max_threads() : 1;
     gather_ranges_.prepare(n, threads);
@@ -73,8 +75,8 @@ void Engine<Dim, Law>::compute_forces(const cohesive::SinteringStep& sintering) 
     const double dt = config_.step;
     necks_.growth_time += sintering.coefficient * dt;
     if (tracking_) {
-        pair_energy_.resize(pair_key_.size());
-        wall_energy_.resize(wall_key_.size());
+        pair_before_ = pair_history_;
+        wall_before_ = wall_history_;
     }
     if constexpr (liquid) {
         forces_and_liquid_bridges(dt, sintering);
@@ -104,9 +106,10 @@ void Engine<Dim, Law>::pair_slot_force(std::int64_t k, double dt,
     const std::uint32_t i = pair_i(k), j = pair_j(k);
     // Without a bridge (always, for a dry law) a slot acts only in contact: skip the geometry
     // of the rest. Its history is that of no contact and no bridge (the law would reset it so,
-    // but for the energy a rupture released, which is read only while tracking energy).
+    // but for the energy a rupture released, which only energy tracking reads, from a copy of
+    // the history: book_slot_energies).
     const double touch = r_[i] + r_[j];
-    if (!tracking_ && !bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch)
+    if (!bridged(pair_history_[k]) && (x_[j] - x_[i]).squaredNorm() >= touch * touch)
         clear_pair_slot(k);
     else
         pair_interaction(k, i, j, dt, sintering);
@@ -121,14 +124,13 @@ void Engine<Dim, Law>::pair_interaction(std::int64_t k, std::uint32_t i, std::ui
         if (sintering.temperature > 0.0)
             particle_law_.update(c, pair_history_[k], sintering, out);
     pair_out_[k] = PairOut{out.force, out.torque_i, out.torque_j};
-    book_slot(pair_energy_[k], out);
 }
 
 template <int Dim, class Law>
 void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
                                        const cohesive::SinteringStep& sintering) {
     const auto c = wall_contact(k);
-    if (!tracking_ && !bridged(wall_history_[k]) && c.gap >= 0.0) {
+    if (!bridged(wall_history_[k]) && c.gap >= 0.0) {
         wall_history_[k] = History{};
         wall_out_[k] = WallOut{};
         return;
@@ -146,7 +148,6 @@ void Engine<Dim, Law>::wall_slot_force(std::int64_t k, double dt,
                 open ? cohesive::SinteringStep{dt, sintering.temperature, 0.0} : sintering, out);
         }
     wall_out_[k] = WallOut{out.force, out.torque_i};
-    book_slot(wall_energy_[k], out);
 }
 
 template <int Dim, class Law>

@@ -27,10 +27,7 @@ bool Engine<Dim, Law>::pair_force_unless_candidate(
     }
     if (distance2 <= (touch + margin) * (touch + margin))
         return true;
-    if (tracking_)
-        pair_interaction(k, i, j, dt, sintering);
-    else
-        clear_pair_slot(k);
+    clear_pair_slot(k);
     return false;
 }
 
@@ -129,6 +126,8 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         pair_candidates_, pair_filmless,
         [&](std::uint32_t k) {
             particle_law_.update(pair_contact(k), pair_history_[k], films_, pair_i(k), pair_j(k));
+            if (tracking_)
+                pair_before_[k] = pair_history_[k];
             pair_slot_force(k, dt, sintering);
         },
         [&](std::uint32_t k) { return bridged(pair_history_[k]); });
@@ -137,6 +136,8 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
         [&](std::uint32_t k) {
             wall_law_.update(wall_contact(k), wall_history_[k], films_, wall_particle(k),
                              cohesive::LiquidFilms::no_particle);
+            if (tracking_)
+                wall_before_[k] = wall_history_[k];
             wall_slot_force(k, dt, sintering);
         },
         [&](std::uint32_t k) { return bridged(wall_history_[k]); });

@@ -3,7 +3,9 @@
 # plot, gas map, snapshots, and the time series (series.csv), one row per output.csv_every. Wet
 # (BRIDGE=liquid), the liquid in every row of the series must be the summary's liquid at the
 # start, to every printed digit; solid (BRIDGE=solid), the necks at the end must have grown to a
-# radius between 0 and the asperity radius that bounds them (10 um).
+# radius between 0 and the asperity radius that bounds them (10 um). The run books its energy
+# (--energy-balance): the summary keeps every particle, the wet bed's liquid units to the last
+# digit, and reports a positive dissipated energy and a finite residual.
 #   cmake -DSAFIRE=<safire> -DSCENE=<scene.toml> -DBRIDGE=liquid|solid -DDURATION=<s>
 #         -DCELLS=<nx, ny> -DVELOCITY=<m/s> -DWORK=<scratch directory> -P run_test.cmake
 file(REMOVE_RECURSE ${WORK})
@@ -19,8 +21,15 @@ file(WRITE ${WORK}/run.toml "${text}\n[run]\nduration = ${DURATION}\n"
            "superficial_velocity = ${VELOCITY}\n")
 include(${CMAKE_CURRENT_LIST_DIR}/run_safire.cmake)
 safire(settle ${WORK}/run.toml --threads 1)
-safire(run ${WORK}/run.toml --threads 1 --json)
+safire(run ${WORK}/run.toml --threads 1 --energy-balance --json)
 set(summary "${safire_output}")
+string(REGEX MATCH "\"particles_at_start\": ([0-9]+), \"particles\": ([0-9]+)," kept "${summary}")
+if(NOT kept OR NOT CMAKE_MATCH_1 EQUAL CMAKE_MATCH_2)
+    message(FATAL_ERROR "particles not kept:\n${summary}")
+endif()
+if(NOT summary MATCHES "\"dissipated_energy\": [0-9][0-9.e+-]*, \"energy_residual\": -?[0-9]")
+    message(FATAL_ERROR "no energy balance, or nothing dissipated:\n${summary}")
+endif()
 
 foreach(file summary.txt pressure_drop.csv pressure_drop.png gas_0000.vtk bed_0000.png voidage_0000.png
              series.csv)
@@ -43,6 +52,11 @@ list(GET lines -1 last)
 string(REPLACE "," ";" last "${last}")
 
 if(BRIDGE STREQUAL "liquid")
+    string(REGEX MATCH "\"liquid_units_at_start\": ([0-9]+), \"liquid_units_at_end\": ([0-9]+),"
+           units "${summary}")
+    if(NOT units OR NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_2)
+        message(FATAL_ERROR "liquid units not kept:\n${summary}")
+    endif()
     list(FIND names liquid_volume_m3 column)
     string(REGEX MATCH "\"liquid_volume_at_start\": ([^,]+)," start "${summary}")
     if(column LESS 0 OR NOT start)
