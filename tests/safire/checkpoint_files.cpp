@@ -10,8 +10,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -91,6 +94,29 @@ TEST_CASE("a state file cut short or lengthened or with any byte changed is refu
             write_bytes(file, image(magic_a, 1));
             CHECK_THROWS_WITH(safire::load_state(e, safire::law_name_of(e), file),
                               Catch::Contains("not a safire state file"));
+            // Any byte of the payload changed and the file sealed again (its size and checksum
+            // made to match): a state that passes the engine's checks, or an error naming the
+            // file.
+            constexpr std::size_t header = 16, trailer = 16; // magic + step; size + checksum
+            long refused = 0;
+            for (std::size_t k = header; k + trailer < good.size(); ++k) {
+                auto bad = good;
+                bad[k] = static_cast<char>(bad[k] ^ 0x10);
+                const std::size_t body = bad.size() - trailer;
+                const std::uint64_t sum =
+                    safire::detail::fnv1a(std::span<const char>(bad).first(body));
+                std::memcpy(bad.data() + body + 8, &sum, sizeof sum);
+                write_bytes(file, bad);
+                auto copy = e;
+                try {
+                    safire::load_state(copy, safire::law_name_of(copy), file);
+                } catch (const safire::run_error& error) {
+                    INFO("byte " << k << ": " << error.what());
+                    CHECK(std::string(error.what()).starts_with(file.string() + ": "));
+                    ++refused;
+                }
+            }
+            CHECK(refused > 0);
         },
         engine);
     fs::remove_all(dir);

@@ -216,11 +216,19 @@ inline VerifiedState read_verified(const std::filesystem::path& file, const char
     return s;
 }
 
-// Reads a verified file's payload by read(StateReader&), which must take all of it.
+// Reads a verified file's payload by read(StateReader&), which must take all of it. An error
+// of what it read (the engine's checks of a loaded state) names the file.
 template <class Read>
 void read_payload(const VerifiedState& s, const std::filesystem::path& file, Read&& read) {
     StateReader r(s.payload(), file.string());
-    read(r);
+    try {
+        read(r);
+    } catch (const run_error& e) {
+        const std::string what = e.what(), name = file.string();
+        if (what.starts_with(name))
+            throw;
+        throw run_error(name + ": " + what);
+    }
     if (r.left() != 0)
         throw run_error(file.string() + ": " + std::to_string(r.left()) +
                         " bytes left over after its state (written by another version?)");
