@@ -53,7 +53,7 @@ int main() {
     const double wall_reach = law.reach(r, std::numeric_limits<double>::infinity());
     // 1/50 of a pair's contact (m* = m/2, R* = r/2; the speed matters to Hertz only): the
     // default 1/5 is stable, but semi-implicit Euler is first order and closes the energy books
-    // to 17 % of the dissipated energy there, to 1 % here.
+    // to 7 % of the dissipated energy there, to 0.4 % here.
     const double dt = law.stable_time_step(0.5 * m, 0.5 * r, 1.0, 0.02);
 
     double e0 = 0.0, dissipated = 0.0, stored = 0.0;
