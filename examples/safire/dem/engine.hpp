@@ -289,7 +289,6 @@ public:
         tracking_ = true;
         baseline_due_ = true;
     }
-    bool tracking_energy() const { return tracking_; }
     // The balance so far, ending at the present state.
     EnergyBalance energy_balance() const;
 
