@@ -34,6 +34,7 @@
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/contact.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/inline.hpp>
 #include <cohesive/core/interaction.hpp>
 #include <cohesive/core/material.hpp>

@@ -15,6 +15,7 @@
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/contact.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 #include <numbers>
@@ -27,6 +28,9 @@ public:
     template <int Dim>
     struct History {
         PullPath path; // the same seen from i and j
+
+        static constexpr HistoryFormat format{"dmt", 1};
+        static constexpr auto fields() { return std::tuple{field("path", &History::path)}; }
     };
 
     // W: the work of adhesion (J/m^2).

@@ -26,6 +26,7 @@
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/contact.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 #include <cmath>
@@ -38,6 +39,9 @@ public:
     template <int Dim>
     struct History {
         PullPath path; // the same seen from i and j
+
+        static constexpr HistoryFormat format{"jkr", 1};
+        static constexpr auto fields() { return std::tuple{field("path", &History::path)}; }
     };
 
     // E* (Pa) of the pair, as the HertzMindlin beside it has it; W the work of adhesion (J/m^2).

@@ -8,6 +8,7 @@
 // as dissipated energy and the path starts anew: for JKR it is the tear-off work U_c, for a
 // conservative pull (DMT) what the two jumps' steps leave, of order F_c v dt.
 
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 namespace cohesive {
@@ -16,6 +17,12 @@ struct PullPath {
     double stored_energy = 0.0; // work done against the pull since it started (J)
     double last_gap = 0.0;      // gap (m) and pull (N) at the last evaluation
     double last_pull = 0.0;
+
+    static constexpr auto fields() {
+        return std::tuple{field("stored_energy", &PullPath::stored_energy),
+                          field("last_gap", &PullPath::last_gap),
+                          field("last_pull", &PullPath::last_pull)};
+    }
 
     // Whether the pull acted at the last evaluation.
     bool pulling() const { return last_pull > 0.0; }

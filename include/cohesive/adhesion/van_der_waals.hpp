@@ -16,6 +16,7 @@
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/contact.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 #include <algorithm>
@@ -34,6 +35,9 @@ public:
     template <int Dim>
     struct History {
         PullPath path; // the same seen from i and j
+
+        static constexpr HistoryFormat format{"van-der-waals", 1};
+        static constexpr auto fields() { return std::tuple{field("path", &History::path)}; }
     };
 
     explicit VanDerWaals(const VanDerWaalsParameters& p)

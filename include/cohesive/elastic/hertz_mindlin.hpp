@@ -14,6 +14,7 @@
 
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/inline.hpp>
 #include <cohesive/core/material.hpp>
 #include <cohesive/elastic/attraction.hpp>
@@ -31,6 +32,11 @@ public:
     template <int Dim>
     struct History {
         double tangential_stiffness = 0.0; // k_t at the previous step (N/m)
+
+        static constexpr HistoryFormat format{"hertz-mindlin", 1};
+        static constexpr auto fields() {
+            return std::tuple{field("tangential_stiffness", &History::tangential_stiffness)};
+        }
     };
 
     // From the two materials (use rigid_wall for a rigid plane) and the pair's restitution.

@@ -8,6 +8,7 @@
 
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/inline.hpp>
 #include <cohesive/elastic/attraction.hpp>
 #include <cohesive/elastic/restitution.hpp>
@@ -21,7 +22,10 @@ class LinearSpringDashpot {
 public:
     using part_kind = normal_part_tag;
     template <int Dim>
-    struct History {};
+    struct History {
+        static constexpr HistoryFormat format{"linear-spring-dashpot", 1};
+        static constexpr auto fields() { return std::tuple{}; }
+    };
 
     // Normal stiffness k_n (N/m) and restitution e in (0, 1]; the tangential spring gets k_n.
     LinearSpringDashpot(double stiffness, double restitution)

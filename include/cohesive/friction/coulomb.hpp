@@ -21,6 +21,7 @@
 
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/inline.hpp>
 
 #include <algorithm>
@@ -115,6 +116,9 @@ public:
             else
                 return History{-spring};
         }
+
+        static constexpr HistoryFormat format{"coulomb", 1};
+        static constexpr auto fields() { return std::tuple{field("spring", &History::spring)}; }
     };
 
     explicit Coulomb(double friction) : mu_(require_non_negative("friction", friction)) {}

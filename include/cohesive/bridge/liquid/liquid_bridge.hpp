@@ -41,6 +41,7 @@
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/contact.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 #include <algorithm>
@@ -97,6 +98,19 @@ public:
         double last_pull = 0.0;
         double released_energy = 0.0; // freed at the last rupture, not yet reported (J)
         [[no_unique_address]] Prepared prepared{}; // the model's look-up of (V^, theta)
+
+        // Without `prepared`: a reader remakes it from V^ (restore()).
+        static constexpr HistoryFormat format{"liquid-bridge", 1};
+        static constexpr auto fields() {
+            return std::tuple{field("from_i", &History::from_i),
+                              field("from_j", &History::from_j),
+                              field("volume_hat", &History::volume_hat),
+                              field("rupture_gap", &History::rupture_gap),
+                              field("stored_energy", &History::stored_energy),
+                              field("last_gap", &History::last_gap),
+                              field("last_pull", &History::last_pull),
+                              field("released_energy", &History::released_energy)};
+        }
 
         bool bridged() const { return volume_hat > 0.0; }
         History mirrored() const {

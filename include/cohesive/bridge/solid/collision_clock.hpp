@@ -22,6 +22,7 @@
 // 1 - nu^2).
 
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/material.hpp>
 #include <cohesive/elastic/hertz_mindlin.hpp>
 #include <cohesive/elastic/linear_spring_dashpot.hpp>
@@ -59,6 +60,11 @@ public:
     struct Start {
         double collision_duration = 0.0; // t_soft (s); 0: enduring from the start
         double time_ratio = 1.0;         // t_real / t_soft, <= 1
+
+        static constexpr auto fields() {
+            return std::tuple{field("collision_duration", &Start::collision_duration),
+                              field("time_ratio", &Start::time_ratio)};
+        }
     };
     Start start(double effective_mass, double effective_radius, double approach_speed) const {
         if (!real_ || !(approach_speed > 0.0))

@@ -43,6 +43,7 @@
 #include <cohesive/bridge/solid/roughness.hpp>
 #include <cohesive/core/concepts.hpp>
 #include <cohesive/core/errors.hpp>
+#include <cohesive/core/history_fields.hpp>
 #include <cohesive/core/interaction.hpp>
 
 #include <algorithm>
@@ -92,6 +93,17 @@ public:
         bool broken = false;           // broke while touching: no neck until the surfaces part
 
         bool bonded() const { return neck_radius > 0.0; }
+
+        static constexpr HistoryFormat format{"solid-bridge", 1};
+        static constexpr auto fields() {
+            return std::tuple{field("growth", &History::growth),
+                              field("neck_radius", &History::neck_radius),
+                              field("contact_time", &History::contact_time),
+                              field("sintering_time", &History::sintering_time),
+                              field("fracture_energy", &History::fracture_energy),
+                              field("clock", &History::clock),
+                              field("broken", &History::broken)};
+        }
     };
 
     SolidBridge(Growth growth, const SolidBridgeParameters& parameters)
