@@ -1,6 +1,7 @@
-// A safire state file holds the contacts' histories as raw bytes: a file of another format or
-// history layout (an older safire's, before the table's bridges kept their look-up in the
-// history) must be refused with the remedy, never read as histories.
+// A safire state file records the layout of each part's contact history before the histories
+// (cohesive/core/history_fields.hpp): a file of another format, or whose histories differ in a
+// part's version or a field's name or type, must be refused naming the part and the remedy,
+// never read as histories.
 
 #include "dem/bed.hpp"
 #include "dem/engine_variant.hpp"
@@ -9,8 +10,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <span>
+#include <string>
+#include <vector>
 
 namespace {
 safire::Scene short_wet() {
@@ -18,55 +25,69 @@ safire::Scene short_wet() {
                               "examples/safire/scenes/short_wet.toml");
 }
 
-// `written`'s bed, saved under `reader`'s law name, is refused by `reader` with the remedy.
-template <class Written, class Reader>
-void check_refused(Written& written, Reader& reader) {
-    static_assert(sizeof(typename Written::History) != sizeof(typename Reader::History));
+// The image of engine's state with `from` replaced by `to` (once) in it, sealed again (its size
+// and checksum made to match), as a build of other histories would have written it.
+template <class E>
+std::vector<char> edited_image(const E& engine, const std::string& from, const std::string& to) {
+    std::vector<char> bytes = safire::state_image(engine, safire::law_name_of(engine));
+    const auto at = std::search(bytes.begin(), bytes.end(), from.begin(), from.end());
+    REQUIRE(at != bytes.end());
+    REQUIRE(from.size() == to.size());
+    std::copy(to.begin(), to.end(), at);
+    const std::size_t body = bytes.size() - safire::detail::trailer_size;
+    const std::uint64_t sum = safire::detail::fnv1a(std::span<const char>(bytes).first(body));
+    std::memcpy(bytes.data() + body + sizeof(std::uint64_t), &sum, sizeof sum);
+    return bytes;
+}
+
+// engine reading `bytes` refuses them with an error containing `what` and the remedy.
+template <class E>
+void check_refused(E& engine, const std::vector<char>& bytes, const std::string& what) {
     const auto file = std::filesystem::temp_directory_path() / "safire_test_layout.state";
-    safire::save_state(written, safire::law_name_of(reader), file);
-    CHECK_THROWS_WITH(safire::load_state(reader, safire::law_name_of(reader), file),
-                      Catch::Contains("another version") && Catch::Contains("safire settle"));
+    safire::detail::write_state_file(file, bytes);
+    CHECK_THROWS_WITH(safire::load_state(engine, safire::law_name_of(engine), file),
+                      Catch::Contains(what) && Catch::Contains("another version") &&
+                          Catch::Contains("safire settle"));
     std::filesystem::remove(file);
 }
 } // namespace
 
-TEST_CASE("a wet state file of another contact-history layout is refused, naming the fix") {
-    // A bed of a model without a look-up (a smaller history) saved under the table law's name.
-    const safire::Scene scene = short_wet();
-    const cohesive::LinearSpringDashpot spring{scene.stiffness, scene.restitution,
-                                               scene.tangential_stiffness};
-    const auto laws = safire::detail::wet_laws(spring, cohesive::Coulomb{scene.friction},
-                                               cohesive::Toroidal{}, scene);
-    safire::Engine<2, safire::WetLaw<cohesive::Toroidal>> other(laws.particle, laws.wall,
-                                                                safire::make_config<2>(scene));
-    safire::insert_particles(other, scene);
+TEST_CASE("a state file whose contact histories differ in a part is refused, naming the part") {
+    // The wet law's parts: the linear spring, Coulomb's spring (one double in 2D), the bridge.
     using TableEngine = safire::Engine<2, safire::WetLaw<cohesive::TabulatedExact>>;
-    auto table = std::get<TableEngine>(safire::make_engine(scene));
-    check_refused(other, table);
+    const safire::Scene scene = short_wet();
+    auto engine = std::get<TableEngine>(safire::make_engine(scene));
+    safire::insert_particles(engine, scene);
+    // Another version of a part: refused, naming it.
+    check_refused(engine, edited_image(engine, "coulomb/1(", "coulomb/7("),
+                  "part 2 of the state file's contact histories is 'coulomb/7(spring:f64)', "
+                  "this build's is 'coulomb/1(spring:f64)'");
+    // A field of another name, or type, in the same bytes.
+    check_refused(engine, edited_image(engine, "rupture_gap:f64", "rupture_gap:i64"),
+                  "part 3 of the state file's contact histories is 'liquid-bridge/1(");
+    check_refused(engine, edited_image(engine, "from_i:", "from_x:"), "from_x:i64");
+    // The unedited image loads (the test edits nothing else).
+    const auto file = std::filesystem::temp_directory_path() / "safire_test_layout.state";
+    safire::detail::write_state_file(file, edited_image(engine, "coulomb/1(", "coulomb/1("));
+    auto copy = engine;
+    CHECK_NOTHROW(safire::load_state(copy, safire::law_name_of(copy), file));
+    std::filesystem::remove(file);
 }
 
-TEST_CASE("a dry state file of another contact-history layout is refused too (since format 02)") {
-    // Format 01 recorded the history size for liquid laws only: a dry linear bed (a 2D history
-    // of one double) read as a Hertz one (two) would have been garbage.
+TEST_CASE("a state file of another law's histories is refused at its first differing part") {
+    // A dry linear bed (parts: the linear spring, none; Coulomb's spring) read as a Hertz one
+    // (Hertz-Mindlin keeps k_t): both 2D histories are one or two doubles of the same names.
     safire::Scene scene = short_wet();
     scene.bridge = safire::BridgeKind::none;
-    auto linear = safire::make_engine(scene);
+    auto linear = std::get<safire::Engine<2, safire::DryLinearLaw>>(safire::make_engine(scene));
+    safire::insert_particles(linear, scene);
     scene.law = safire::LawKind::hertz;
     scene.youngs_modulus = 7.0e10;
     scene.poisson_ratio = 0.25;
-    auto hertz = safire::make_engine(scene);
-    std::visit(
-        [&](auto& written, auto& reader) {
-            using W = std::decay_t<decltype(written)>;
-            using R = std::decay_t<decltype(reader)>;
-            if constexpr (sizeof(typename W::History) != sizeof(typename R::History)) {
-                safire::insert_particles(written, scene);
-                check_refused(written, reader);
-            } else {
-                FAIL("the dry linear and Hertz laws' 2D histories should differ in size");
-            }
-        },
-        linear, hertz);
+    auto hertz = std::get<safire::Engine<2, safire::DryHertzLaw>>(safire::make_engine(scene));
+    check_refused(hertz, safire::state_image(linear, safire::law_name_of(hertz)),
+                  "part 1 of the state file's contact histories is 'linear-spring-dashpot/1()', "
+                  "this build's is 'hertz-mindlin/1(tangential_stiffness:f64)'");
 }
 
 TEST_CASE("a state file of an older format is refused, naming the fix") {

@@ -360,9 +360,9 @@ public:
     // ---- state for checkpoints ----------------------------------------------------------
     // Everything the next step reads, so that a restart continues bit for bit. Archive is
     // called with each member in turn (state_io.hpp).
-    // The size of a contact history goes ahead of the histories, so that a file of another
-    // layout is refused by name; a liquid law adds the films (units per particle and the
-    // quantum), a solid law the temperature.
+    // The layout of each part's contact history goes ahead of the histories, so that a file of
+    // another layout is refused by naming the part; a liquid law adds the films (units per particle
+    // and the quantum), a solid law the temperature.
     template <class Archive>
     void save(Archive& a) const;
     template <class Archive>
@@ -375,6 +375,8 @@ private:
     // naming existing particles (a pair with i < j) or an existing wall, the positions the
     // lists were built at (the cell grid's input) inside the box, and radii whose cube is > 0.
     void check_loaded_arrays() const;
+    template <class Archive>
+    void check_history_layouts(Archive& a);
 
     struct NoFilms {};
     using Films = std::conditional_t<liquid, cohesive::LiquidFilms, NoFilms>;

@@ -4,14 +4,21 @@
 
 #include "engine.hpp"
 
+#include <cohesive/core/history_fields.hpp>
+
+#include <string>
+#include <vector>
+
 namespace safire {
 
 template <int Dim, class Law>
 template <class Archive>
 inline void Engine<Dim, Law>::save(Archive& a) const {
     a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, id_, pair_key_);
-    const std::uint64_t layout = sizeof(History);
-    a(layout);
+    const std::vector<std::string> layouts = cohesive::part_layouts<History>();
+    a(static_cast<std::uint64_t>(layouts.size()));
+    for (const std::string& part : layouts)
+        a(std::vector<char>(part.begin(), part.end()));
     a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
     if constexpr (liquid) {
         const std::vector<Units> units(films_.data(), films_.data() + films_.size());
@@ -25,13 +32,7 @@ template <int Dim, class Law>
 template <class Archive>
 inline void Engine<Dim, Law>::load(Archive& a) {
     a(x_, v_, w_, r_, m_, inverse_inertia_, f_, t_, external_, x_reference_, id_, pair_key_);
-    std::uint64_t layout = 0;
-    a(layout);
-    if (layout != sizeof(History))
-        throw run_error("the state file was written by another version of safire (its "
-                        "contacts are not this build's " +
-                        std::to_string(sizeof(History)) +
-                        "-byte histories): run `safire settle` again");
+    check_history_layouts(a);
     a(pair_history_, wall_key_, wall_history_, time_, steps_, rebuilds_, reach_);
     check_loaded_arrays();
     if constexpr (liquid) {
@@ -63,6 +64,30 @@ inline void Engine<Dim, Law>::load(Archive& a) {
     if (!holds(pair_key_, pairs_within_cutoff(x_reference_)) ||
         !holds(wall_key_, walls_within_cutoff(x_reference_)))
         rebuild();
+}
+
+// The file's contact histories must hold what this build's parts hold, part by part
+// (cohesive/core/history_fields.hpp): the first part that differs is named.
+template <int Dim, class Law>
+template <class Archive>
+inline void Engine<Dim, Law>::check_history_layouts(Archive& a) {
+    const std::vector<std::string> ours = cohesive::part_layouts<History>();
+    std::uint64_t parts = 0;
+    a(parts);
+    const std::string remedy = " (written by another version of safire): run `safire settle` "
+                               "again";
+    if (parts != ours.size())
+        throw run_error("the state file's contacts have histories of " + std::to_string(parts) +
+                        " parts, this build's law has " + std::to_string(ours.size()) + remedy);
+    for (std::size_t k = 0; k < ours.size(); ++k) {
+        std::vector<char> part;
+        a(part);
+        const std::string theirs(part.begin(), part.end());
+        if (theirs != ours[k])
+            throw run_error("part " + std::to_string(k + 1) +
+                            " of the state file's contact histories is '" + theirs +
+                            "', this build's is '" + ours[k] + "'" + remedy);
+    }
 }
 
 template <int Dim, class Law>

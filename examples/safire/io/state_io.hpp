@@ -12,6 +12,8 @@
 
 #include "../dem/errors.hpp"
 
+#include <cohesive/core/history_fields.hpp>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -29,10 +31,17 @@
 namespace safire {
 
 namespace detail {
-// Format 04 adds the step after the magic and the checksummed trailer; 03 added each particle's
-// id (EngineConfig::sort_every renumbers the particles); 02 recorded the contact-history size
-// for every law (01: for liquid laws only).
-constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '4'};
+// Format 05 records the layout of each part's contact history and writes the histories value by
+// value (cohesive/core/history_fields.hpp); 04 added the step after the magic and the
+// checksummed trailer; 03 each particle's id (EngineConfig::sort_every renumbers the
+// particles); 02 recorded the contact-history size for every law (01: for liquid laws only).
+constexpr char state_magic[8] = {'S', 'A', 'F', 'I', 'R', 'E', '0', '5'};
+
+// A contact law's per-contact history (ContactLaw::History), written value by value.
+template <class T>
+concept ContactHistory = requires(const T& h) {
+    h.parts;
+};
 
 // FNV-1a, 64 bits (Fowler, Noll and Vo): a checksum against torn and corrupted files, not
 // against tampering.
@@ -59,6 +68,13 @@ private:
         put(static_cast<std::uint64_t>(v.size()));
         const char* p = reinterpret_cast<const char*>(v.data());
         out_.insert(out_.end(), p, p + v.size() * sizeof(T));
+    }
+    template <ContactHistory T>
+    void put(const std::vector<T>& v) {
+        put(static_cast<std::uint64_t>(v.size()));
+        out_.reserve(out_.size() + v.size() * cohesive::saved_history_bytes<T>());
+        for (const T& h : v)
+            cohesive::for_each_history_value(h, [&](const auto& x) { put(x); });
     }
     template <class T>
     requires std::is_arithmetic_v<T>
@@ -91,9 +107,29 @@ private:
         v.resize(n);
         take(v.data(), n * sizeof(T));
     }
+    template <ContactHistory T>
+    void get(std::vector<T>& v) {
+        std::uint64_t n = 0;
+        get(n);
+        const std::size_t bytes = cohesive::saved_history_bytes<T>();
+        if (n > left() / bytes)
+            throw run_error(file_ + ": corrupt state file (" + std::to_string(n) +
+                            " contact histories, " + std::to_string(left()) + " bytes left)");
+        v.assign(n, T{});
+        for (T& h : v)
+            cohesive::for_each_history_value(h, [&](auto& x) { get(x); });
+    }
     template <class T>
     requires std::is_arithmetic_v<T>
     void get(T& x) { take(&x, sizeof(T)); }
+    void get(bool& b) { // a byte other than 0 or 1 is not a bool
+        unsigned char c = 0;
+        take(&c, 1);
+        if (c > 1)
+            throw run_error(file_ + ": corrupt state file (a flag of value " + std::to_string(c) +
+                            ")");
+        b = c == 1;
+    }
     void take(void* to, std::size_t bytes) {
         if (bytes > left())
             throw run_error(file_ + ": corrupt state file (it ends inside a record)");
