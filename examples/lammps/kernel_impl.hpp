@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <string>
 #include <type_traits>
 #include <typeinfo>
 
@@ -60,10 +61,16 @@ public:
     }
 
     int record_doubles() const override { return 1 + history_doubles; }
+    // FNV-1a of the type's (mangled) name and its parts' history layouts
+    // (cohesive/core/history_fields.hpp): a restart file's records are refused by a build whose
+    // histories differ, even in a law of the same name.
     std::int64_t law_id() const override {
-        std::uint64_t h = 14695981039346656037ull; // FNV-1a of the type's (mangled) name
-        for (const char* c = typeid(Law).name(); *c != '\0'; ++c)
-            h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+        std::string key = typeid(Law).name();
+        for (const std::string& part : cohesive::part_layouts<H>())
+            key += " " + part;
+        std::uint64_t h = 14695981039346656037ull;
+        for (const char c : key)
+            h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
         return static_cast<std::int64_t>(h >> 12);
     }
     bool wet() const override { return Wet; }
