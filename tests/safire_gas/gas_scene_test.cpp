@@ -104,6 +104,13 @@ TEST_CASE("[gas]: bad tables are refused with the key named") {
     CHECK_THROWS_WITH(gas::read_gas_scene(
                           scene_with_gas("[gas]\ncells = [41, 105]\n[gas.pulse]\nperiod = 1.0\n")),
                       Catch::Contains("gas.pulse.velocity"));
+    // A voidage floor of 1 would empty every cell of its particles: the scene refuses it, as
+    // the coupling would.
+    CHECK_THROWS_WITH(
+        gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\nmin_voidage = 1.0\n")),
+        Catch::Contains("gas.min_voidage") && Catch::Contains("(0, 1)"));
+    CHECK(gas::read_gas_scene(scene_with_gas("[gas]\ncells = [41, 105]\nmin_voidage = 0.99\n"))
+              .min_voidage == 0.99);
 }
 
 TEST_CASE("[gas]: start_up_time raises u0 linearly from zero, for run and umf alike") {

@@ -86,7 +86,7 @@ GasScene read_gas_scene(const Scene& scene) {
                      ? CouplingOrder::lagged
                      : CouplingOrder::sequential;
     g.start_up_time = k.number("start_up_time", 0.0, 0.0, inf, false, "s");
-    g.min_voidage = k.number("min_voidage", 0.25, 0.0, 1.0, true, "(-)");
+    g.min_voidage = k.number_open("min_voidage", 0.25, 0.0, 1.0, "(-)");
     g.solver.max_iterations =
         static_cast<int>(k.integer("max_iterations", g.solver.max_iterations, 1, 10000));
     g.solver.tolerance = k.number("tolerance", g.solver.tolerance, 0.0, 1.0, true, "(-)");

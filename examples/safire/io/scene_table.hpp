@@ -63,24 +63,12 @@ public:
     // A finite number in [lo, hi] (open at lo when the flag says so); no fallback = required.
     double number(const std::string& key, std::optional<double> fallback, double lo, double hi,
                   bool lo_open = false, const std::string& unit = "") const {
-        std::ostringstream range;
-        range << "a number in " << (lo_open ? "(" : "[") << lo << ", ";
-        if (std::isinf(hi))
-            range << "inf)";
-        else
-            range << hi << "]";
-        if (!unit.empty())
-            range << " " << unit;
-        const toml::node* n = node(key);
-        if (!n) {
-            if (!fallback)
-                missing(key, range.str());
-            return *fallback;
-        }
-        const std::optional<double> v = n->value<double>();
-        if (!(v && std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v <= hi))
-            fail(key, *n, range.str());
-        return *v;
+        return number_in(key, fallback, lo, hi, lo_open, std::isinf(hi), unit);
+    }
+    // A finite number in the open interval (lo, hi).
+    double number_open(const std::string& key, std::optional<double> fallback, double lo, double hi,
+                       const std::string& unit = "") const {
+        return number_in(key, fallback, lo, hi, true, true, unit);
     }
 
     long integer(const std::string& key, std::optional<long> fallback, long lo, long hi) const {
@@ -158,6 +146,30 @@ public:
     }
 
 private:
+    double number_in(const std::string& key, std::optional<double> fallback, double lo, double hi,
+                     bool lo_open, bool hi_open, const std::string& unit) const {
+        std::ostringstream range;
+        range << "a number in " << (lo_open ? "(" : "[") << lo << ", ";
+        if (std::isinf(hi))
+            range << "inf";
+        else
+            range << hi;
+        range << (hi_open ? ")" : "]");
+        if (!unit.empty())
+            range << " " << unit;
+        const toml::node* n = node(key);
+        if (!n) {
+            if (!fallback)
+                missing(key, range.str());
+            return *fallback;
+        }
+        const std::optional<double> v = n->value<double>();
+        if (!(v && std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) &&
+              (hi_open ? *v < hi : *v <= hi)))
+            fail(key, *n, range.str());
+        return *v;
+    }
+
     const toml::table* table_;
     std::string name_, file_;
 };
