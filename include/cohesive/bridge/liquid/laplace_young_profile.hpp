@@ -22,13 +22,102 @@
 // rising side; beyond, on the falling side past the bulge of an unduloid (H^ < 0). From a bulge
 // the contact lies on the falling side before the next neck, which needs phi + theta >= pi/2.
 
+#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace cohesive::laplace_young {
+
+// Two integrals over [a, b] of one integrand f(x) -> {f0, f1} (the profile's length and volume
+// share every evaluation of y and the slope), by Boost's adaptive Gauss-Kronrod
+// (gauss_kronrod<double, Points>::integrate with max_depth 10) applied to each component: the
+// same panels, the same stopping rule (|Kronrod - Gauss| against tolerance times the estimate),
+// the same sums in the same order, so bit for bit the two separate calls' results at half the
+// evaluations. Non-finite bounds go to Boost itself (which raises its domain error on NaN).
+template <unsigned Points, class F>
+std::array<double, 2> integrate_pair(F f, double a, double b, double tolerance) {
+    using Kronrod = boost::math::quadrature::gauss_kronrod<double, Points>;
+    using Gauss = boost::math::quadrature::gauss<double, (Points - 1) / 2>;
+    using Pair = std::array<double, 2>;
+    constexpr unsigned max_depth = 10;
+    if (!std::isfinite(a) || !std::isfinite(b))
+        return {Kronrod::integrate([&](double x) { return f(x)[0]; }, a, b, max_depth, tolerance),
+                Kronrod::integrate([&](double x) { return f(x)[1]; }, a, b, max_depth, tolerance)};
+    if (a == b)
+        return {0.0, 0.0};
+    // One Gauss-Kronrod panel on [mean - scale, mean + scale] in x in [-1, 1] (Boost's
+    // integrate_non_adaptive_m1_1): the Kronrod sum and the error estimate of each component.
+    const auto panel = [&](double mean, double scale, Pair& error) {
+        const auto& x = Kronrod::abscissa();
+        const auto& wk = Kronrod::weights();
+        const auto& wg = Gauss::weights();
+        const bool odd = ((Points - 1) / 2) & 1;
+        const unsigned gauss_start = odd ? 2 : 1, kronrod_start = odd ? 1 : 2;
+        Pair kronrod{}, gauss{0.0, 0.0};
+        const Pair f0 = f(scale * 0.0 + mean);
+        for (int c = 0; c < 2; ++c) {
+            kronrod[c] = f0[c] * wk[0];
+            if (odd)
+                gauss[c] += f0[c] * wg[0];
+        }
+        for (unsigned i = gauss_start; i < x.size(); i += 2) {
+            const Pair fp = f(scale * x[i] + mean), fm = f(scale * -x[i] + mean);
+            for (int c = 0; c < 2; ++c) {
+                kronrod[c] += (fp[c] + fm[c]) * wk[i];
+                gauss[c] += (fp[c] + fm[c]) * wg[i / 2];
+            }
+        }
+        for (unsigned i = kronrod_start; i < x.size(); i += 2) {
+            const Pair fp = f(scale * x[i] + mean), fm = f(scale * -x[i] + mean);
+            for (int c = 0; c < 2; ++c)
+                kronrod[c] += (fp[c] + fm[c]) * wk[i];
+        }
+        for (int c = 0; c < 2; ++c)
+            error[c] =
+                std::max(std::abs(kronrod[c] - gauss[c]),
+                         std::abs(kronrod[c] * std::numeric_limits<double>::epsilon() * 2.0));
+        return kronrod;
+    };
+    // Boost's recursive_adaptive_integrate, per component: a component whose panel passes stops
+    // there, while the other may still split.
+    const auto recurse = [&](const auto& self, double lo, double hi, unsigned levels, Pair abs_tol,
+                             std::array<bool, 2> active) -> Pair {
+        const double mean = (hi + lo) / 2, scale = (hi - lo) / 2;
+        Pair error{};
+        const Pair r = panel(mean, scale, error);
+        Pair estimate{}, child_tol{};
+        std::array<bool, 2> split{};
+        for (int c = 0; c < 2; ++c) {
+            estimate[c] = scale * r[c];
+            const double tol1 = std::abs(estimate[c] * tolerance);
+            if (abs_tol[c] == 0)
+                abs_tol[c] = tol1;
+            split[c] = active[c] && levels && tol1 < error[c] && abs_tol[c] < error[c];
+            child_tol[c] = abs_tol[c] / 2;
+        }
+        if (split[0] || split[1]) {
+            const double mid = (lo + hi) / 2;
+            const Pair left = self(self, lo, mid, levels - 1, child_tol, split);
+            const Pair right = self(self, mid, hi, levels - 1, child_tol, split);
+            for (int c = 0; c < 2; ++c)
+                if (split[c]) {
+                    estimate[c] = left[c];
+                    estimate[c] += right[c];
+                }
+        }
+        return estimate;
+    };
+    if (b < a) {
+        const Pair r = recurse(recurse, b, a, max_depth, {0.0, 0.0}, {true, true});
+        return {-r[0], -r[1]};
+    }
+    return recurse(recurse, a, b, max_depth, {0.0, 0.0}, {true, true});
+}
 
 // 1 - sin(x), without cancellation near x = pi/2.
 inline double one_minus_sin(double x) {
@@ -109,23 +198,14 @@ public:
     using Integrals = ProfileIntegrals;
     template <unsigned Points = 31>
     Integrals integrate(double a, double b, double tolerance) const {
-        using Quadrature = boost::math::quadrature::gauss_kronrod<double, Points>;
-        constexpr unsigned max_depth = 10;
-        const double length = Quadrature::integrate(
+        const auto in = integrate_pair<Points>(
             [this](double s) {
                 double y = 0.0;
                 const double w = width(s, y);
-                return w / y;
+                return std::array<double, 2>{w / y, w * y};
             },
-            a, b, max_depth, tolerance);
-        const double volume = Quadrature::integrate(
-            [this](double s) {
-                double y = 0.0;
-                const double w = width(s, y);
-                return w * y;
-            },
-            a, b, max_depth, tolerance);
-        return {length, std::numbers::pi * volume};
+            a, b, tolerance);
+        return {in[0], std::numbers::pi * in[1]};
     }
 
 private:
@@ -186,27 +266,14 @@ public:
     // Axial length and volume between psi = a < b (adaptive Gauss-Kronrod, as NeckProfile).
     template <unsigned Points = 31>
     ProfileIntegrals integrate(double a, double b, double tolerance) const {
-        using Quadrature = boost::math::quadrature::gauss_kronrod<double, Points>;
-        constexpr unsigned max_depth = 10;
-        const auto slope = [this](double psi, double& y) { // -dx/dpsi; sets y
-            const double s = std::sin(psi), d = root(s);
-            y = 2.0 * c_ / (s + d);
-            return y * s / d;
-        };
-        const double length = Quadrature::integrate(
-            [&](double psi) {
-                double y = 0.0;
-                return slope(psi, y);
+        const auto in = integrate_pair<Points>(
+            [this](double psi) {
+                const double s = std::sin(psi), d = root(s);
+                const double y = 2.0 * c_ / (s + d), w = y * s / d; // w = -dx/dpsi
+                return std::array<double, 2>{w, w * y * y};
             },
-            a, b, max_depth, tolerance);
-        const double volume = Quadrature::integrate(
-            [&](double psi) {
-                double y = 0.0;
-                const double w = slope(psi, y);
-                return w * y * y;
-            },
-            a, b, max_depth, tolerance);
-        return {length, std::numbers::pi * volume};
+            a, b, tolerance);
+        return {in[0], std::numbers::pi * in[1]};
     }
 
 private:
