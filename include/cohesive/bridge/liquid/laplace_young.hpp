@@ -293,7 +293,7 @@ public:
             double valid = lo;
             while (hi - valid > 1e-12 * hi) {
                 const double mid = 0.5 * (valid + hi);
-                (shape(y_m, mid) ? valid : hi) = mid;
+                (has_shape(y_m, mid) ? valid : hi) = mid;
             }
             hi = valid;
             top = shape(y_m, hi);
@@ -323,56 +323,16 @@ public:
     // and filling angle phi, whatever its volume; nothing when the profile cannot meet the wall.
     std::optional<LaplaceYoungBridge> shape(double y_m, double phi,
                                             WallRoot wall_root = WallRoot::near) const {
-        const double y_c = std::sin(phi);
-        const double contact = phi + theta_;
-        if (!(std::abs(y_c - y_m) > 1e-9 * y_m))
-            return std::nullopt;
-        const laplace_young::NeckProfile p(y_c, contact, y_c - y_m);
-        if (!p.valid())
-            return std::nullopt;
-        LaplaceYoungBridge b;
-        b.status = BridgeStatus::bridge;
-        b.filling_angle = phi;
-        b.mean_curvature_hat = p.mean_curvature();
-        b.neck_radius_hat = y_m;
-        b.force_hat = 2.0 * p.first_integral(); // Eq. 2.7
-        double start = 0.0;
-        if (geometry_ == BridgeGeometry::sphere_wall) {
-            // Wall contact: y sin(theta) + H y^2 = C on the falling side of the neck.
-            const double st = std::sin(theta_), h = p.mean_curvature(), c = p.first_integral();
-            const double disc = st * st + 4.0 * h * c;
-            if (disc < 0.0)
-                return std::nullopt;
-            // (A barrel's profile would fall from the wall to the sphere: not in the domain.)
-            const double y_w = wall_root == WallRoot::near ? 2.0 * c / (st + std::sqrt(disc))
-                                                           : (st + std::sqrt(disc)) / (-2.0 * h);
-            if (wall_root == WallRoot::far && !(h < 0.0))
-                return std::nullopt;
-            if (p.bulge() || !(y_w >= y_m) || !p.reaches(y_w))
-                return std::nullopt;
-            b.wall_radius_hat = y_w;
-            start = -p.arc_to(y_w);
-        }
-        const auto in = quadrature_ == Quadrature::standard
-                            ? p.integrate<31>(start, p.contact_arc(), 1e-10)
-                            : p.integrate<61>(start, p.contact_arc(), 1e-12);
-        const double sphere_part = laplace_young::one_minus_cos(phi); // sphere surface to x_c
-        b.filling_angle_2 = phi;
-        if (radius_ratio_ > 0.0) {
-            const auto other = second_sphere(y_m, p.mean_curvature(), phi);
-            if (!other)
-                return std::nullopt;
-            b.gap_hat = in.length - sphere_part + other->gap_part;
-            b.volume_hat = in.volume - laplace_young::cap_volume(phi) + other->volume_part;
-            b.filling_angle_2 = other->filling_angle;
-        } else if (geometry_ == BridgeGeometry::sphere_sphere) {
-            b.gap_hat = 2.0 * (in.length - sphere_part);
-            b.volume_hat = 2.0 * (in.volume - laplace_young::cap_volume(phi)); // Eq. 2.6
-        } else {
-            b.gap_hat = in.length - sphere_part;
-            b.volume_hat = in.volume - laplace_young::cap_volume(phi);
-        }
-        return b;
+        return shape(y_m, phi, wall_root, Precision::full);
+    }
+
+    // Whether shape(y_m, phi, wall_root) is a bridge, without its integrals (the searches for
+    // the edge of a sheet of shapes ask only that).
+    bool has_shape(double y_m, double phi, WallRoot wall_root = WallRoot::near) const {
+        if (radius_ratio_ > 0.0)
+            return shape(y_m, phi, wall_root).has_value();
+        const auto p = profile(y_m, phi);
+        return p && wall_start(*p, y_m, wall_root);
     }
 
     // Largest filling angle of the domain: sin(phi) sin(phi + theta), the largest neck an
@@ -386,6 +346,104 @@ private:
         if (!(volume_hat >= 1e-11) || !std::isfinite(volume_hat))
             throw invalid_parameter("volume_hat", volume_hat, "finite and >= 1e-11");
         return volume_hat;
+    }
+
+    // The shape's integrals at full precision (the quadrature asked for), or coarse for the
+    // sign of V - V^ in a scan (scan_excess).
+    enum class Precision { full, scan };
+    std::optional<LaplaceYoungBridge> shape(double y_m, double phi, WallRoot wall_root,
+                                            Precision precision) const {
+        const auto p = profile(y_m, phi);
+        if (!p)
+            return std::nullopt;
+        const auto start = wall_start(*p, y_m, wall_root);
+        if (!start)
+            return std::nullopt;
+        LaplaceYoungBridge b;
+        b.status = BridgeStatus::bridge;
+        b.filling_angle = phi;
+        b.mean_curvature_hat = p->mean_curvature();
+        b.neck_radius_hat = y_m;
+        b.force_hat = 2.0 * p->first_integral(); // Eq. 2.7
+        b.wall_radius_hat = start->wall_radius;
+        b.filling_angle_2 = phi;
+        std::optional<SecondSphere> other;
+        if (radius_ratio_ > 0.0) {
+            other = second_sphere(y_m, p->mean_curvature(), phi);
+            if (!other)
+                return std::nullopt;
+        }
+        const double from = start->arc, to = p->contact_arc();
+        const auto in = precision == Precision::scan          ? p->integrate<15>(from, to, 1e-6)
+                        : quadrature_ == Quadrature::standard ? p->integrate<31>(from, to, 1e-10)
+                                                              : p->integrate<61>(from, to, 1e-12);
+        const double sphere_part = laplace_young::one_minus_cos(phi); // sphere surface to x_c
+        if (other) {
+            b.gap_hat = in.length - sphere_part + other->gap_part;
+            b.volume_hat = in.volume - laplace_young::cap_volume(phi) + other->volume_part;
+            b.filling_angle_2 = other->filling_angle;
+        } else if (geometry_ == BridgeGeometry::sphere_sphere) {
+            b.gap_hat = 2.0 * (in.length - sphere_part);
+            b.volume_hat = 2.0 * (in.volume - laplace_young::cap_volume(phi)); // Eq. 2.6
+        } else {
+            b.gap_hat = in.length - sphere_part;
+            b.volume_hat = in.volume - laplace_young::cap_volume(phi);
+        }
+        return b;
+    }
+
+    // V - V^ of shape(y_m, phi, root) where a scan needs only its sign: from the coarse
+    // quadrature (Gauss-Kronrod 15, error estimate 1e-6 of the integral, the profile's volume
+    // V + caps) unless the excess is within 1e-5 of that volume, where the full shape decides;
+    // so the sign is the full shape's. Nothing when there is no shape.
+    std::optional<double> scan_excess(double y_m, double phi, WallRoot root) const {
+        const auto coarse = shape(y_m, phi, root, Precision::scan);
+        if (!coarse)
+            return std::nullopt;
+        const double caps = (geometry_ == BridgeGeometry::sphere_sphere ? 2.0 : 1.0) *
+                            laplace_young::cap_volume(phi);
+        const double excess = coarse->volume_hat - volume_hat_;
+        if (std::abs(excess) > 1e-5 * (std::abs(coarse->volume_hat) + caps))
+            return excess;
+        const auto full = shape(y_m, phi, root);
+        if (!full)
+            return std::nullopt;
+        return full->volume_hat - volume_hat_;
+    }
+
+    // The profile of extremum y_m through the sphere's contact at filling angle phi, or nothing.
+    std::optional<laplace_young::NeckProfile> profile(double y_m, double phi) const {
+        const double y_c = std::sin(phi);
+        if (!(std::abs(y_c - y_m) > 1e-9 * y_m))
+            return std::nullopt;
+        const laplace_young::NeckProfile p(y_c, phi + theta_, y_c - y_m);
+        if (!p.valid())
+            return std::nullopt;
+        return p;
+    }
+
+    // Where a shape's profile starts: at its extremum (arc 0), or for the wall at the wall
+    // point, y sin(theta) + H y^2 = C on the falling side of the neck (Eq. 2.2); nothing when
+    // the profile cannot meet the wall.
+    struct Start {
+        double arc = 0.0, wall_radius = 0.0;
+    };
+    std::optional<Start> wall_start(const laplace_young::NeckProfile& p, double y_m,
+                                    WallRoot wall_root) const {
+        if (geometry_ != BridgeGeometry::sphere_wall)
+            return Start{};
+        const double st = std::sin(theta_), h = p.mean_curvature(), c = p.first_integral();
+        const double disc = st * st + 4.0 * h * c;
+        if (disc < 0.0)
+            return std::nullopt;
+        // (A barrel's profile would fall from the wall to the sphere: not in the domain.)
+        const double y_w = wall_root == WallRoot::near ? 2.0 * c / (st + std::sqrt(disc))
+                                                       : (st + std::sqrt(disc)) / (-2.0 * h);
+        if (wall_root == WallRoot::far && !(h < 0.0))
+            return std::nullopt;
+        if (p.bulge() || !(y_w >= y_m) || !p.reaches(y_w))
+            return std::nullopt;
+        return Start{-p.arc_to(y_w), y_w};
     }
 
     LaplaceYoungSolver(double radius_ratio, double volume_hat, double contact_angle,
@@ -478,33 +536,35 @@ private:
 
     // The sphere-wall shape of neck y_m on one sheet whose volume is V^ at the smallest filling
     // angle in (lo, hi): a scan of `samples` filling angles crowded towards lo (where the
-    // family's roots lie) brackets the first sign change of V - V^, also at the edge of the sheet
-    // (found by bisection) where the wall point leaves the profile, and a root search closes it.
+    // family's roots lie) brackets the first sign change of V - V^ (scan_excess), also at the
+    // edge of the sheet (found by bisection) where the wall point leaves the profile, and a root
+    // search closes it.
     std::optional<LaplaceYoungBridge> first_volume_root(double y_m, double lo, double hi,
                                                         WallRoot root, int samples) const {
         double a = lo;
-        std::optional<LaplaceYoungBridge> sa;
+        std::optional<double> fa;
         for (int i = 1; i <= samples; ++i) {
             const double t = static_cast<double>(i) / samples;
             double phi = lo + (hi - lo) * t * t;
-            auto s = shape(y_m, phi, root);
-            if (s && !sa && i > 1) {
+            auto f = scan_excess(y_m, phi, root);
+            if (f && !fa && i > 1) {
                 // The sheet starts between a and phi: its first shape stands in for a.
                 a = sheet_edge(y_m, phi, a, root);
-                sa = shape(y_m, a, root);
+                fa = scan_excess(y_m, a, root);
             }
-            if (!s && sa) {
+            if (!f && fa) {
                 // The sheet ends between a and phi: its last shape stands in for phi.
                 phi = sheet_edge(y_m, a, phi, root);
-                s = shape(y_m, phi, root);
+                f = scan_excess(y_m, phi, root);
             }
-            if (s && sa) {
-                const double fa = sa->volume_hat - volume_hat_, fb = s->volume_hat - volume_hat_;
-                if ((fa > 0.0) != (fb > 0.0))
-                    return volume_root(y_m, a, phi, fa, fb, root);
+            if (f && fa && (*fa > 0.0) != (*f > 0.0)) {
+                const auto sa = shape(y_m, a, root), s = shape(y_m, phi, root);
+                if (sa && s)
+                    return volume_root(y_m, a, phi, sa->volume_hat - volume_hat_,
+                                       s->volume_hat - volume_hat_, root);
             }
             a = phi;
-            sa = s;
+            fa = f;
         }
         return std::nullopt;
     }
@@ -515,7 +575,7 @@ private:
         for (int k = 0; k < 40 && std::abs(invalid - valid) > 1e-13 * std::max(valid, invalid);
              ++k) {
             const double mid = 0.5 * (valid + invalid);
-            (shape(y_m, mid, root) ? valid : invalid) = mid;
+            (has_shape(y_m, mid, root) ? valid : invalid) = mid;
         }
         return valid;
     }
