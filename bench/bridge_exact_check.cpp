@@ -146,7 +146,9 @@ int check(const char* path) {
     std::printf("force, u = 0.99 and 0.999: max relative difference %.3g\n", worst_force_near_fold);
     std::printf("refusals that differ: %d\n", mismatched_refusals);
     // The solver's documented accuracy (self-convergence, docs/bridge-models.md), with room for
-    // the two solvers' independent errors of that size.
+    // the two solvers' independent errors of that size. Over this wider grid standard and fine
+    // quadrature differ by up to 3.7e-13 in h_c^ and 2.1e-13 in F^ (V^ = 0.01-0.1 at the wall,
+    // 37.5-52.5 deg), so the bound is tighter than the solver's own accuracy there.
     const bool ok = cases > 0 && worst_gap <= 2e-14 && worst_force <= 3e-14 &&
                     worst_force_near_fold <= 3e-14 && mismatched_refusals == 0;
     std::printf("%s\n", ok ? "agrees" : "DIFFERS");
