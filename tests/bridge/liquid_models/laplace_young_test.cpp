@@ -4,7 +4,8 @@
 #include <cohesive/bridge/liquid/laplace_young.hpp>
 #include <cohesive/bridge/liquid/rupture_work.hpp>
 
-#include <boost/numeric/odeint.hpp>
+#include "meridian.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -16,50 +17,13 @@ using namespace cohesive;
 
 namespace {
 
-const double pi = std::acos(-1.0);
-const double deg = pi / 180.0;
+using meridian::cap;
+using meridian::deg;
+using meridian::integrate_to_radius;
+using meridian::pi;
+using meridian::State;
 const auto ss = BridgeGeometry::sphere_sphere;
 const auto sw = BridgeGeometry::sphere_wall;
-
-// State along the meridian, by arc length s from the neck: x, y, inclination alpha, and
-// pi * integral of y^2 dx. Eq. 2.1 in arc length: d(alpha)/ds = 2 H + cos(alpha) / y.
-using State = std::array<double, 4>;
-
-// Integrates Eq. 2.1 from the extremum (x = 0, y = y_m, alpha = 0: a neck, or a barrel's bulge
-// when y_target < y_m) until y reaches y_target, on the side dir = +1 (x > 0) or dir = -1 (the
-// mirror image: the profile is symmetric about its extremum); returns the state there.
-State integrate_to_radius(double h, double y_m, double y_target, double dir) {
-    namespace odeint = boost::numeric::odeint;
-    const auto rhs = [h, dir](const State& u, State& du, double) {
-        du[0] = dir * std::cos(u[2]);
-        du[1] = std::sin(u[2]);
-        du[2] = 2.0 * h + std::cos(u[2]) / u[1];
-        du[3] = dir * pi * u[1] * u[1] * std::cos(u[2]);
-    };
-    auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
-    const double rise = y_target > y_m ? 1.0 : -1.0; // the sign of y - y_m along the way
-    State u{0.0, y_m, 0.0, 0.0};
-    stepper.initialize(u, 0.0, 1e-4 * y_m);
-    while (true) {
-        stepper.do_step(rhs);
-        if (rise * (stepper.current_state()[1] - y_target) >= 0.0)
-            break;
-    }
-    double a = stepper.previous_time(), b = stepper.current_time();
-    State mid{};
-    for (int i = 0; i < 100; ++i) {
-        const double m = 0.5 * (a + b);
-        stepper.calc_state(m, mid);
-        (rise * (mid[1] - y_target) < 0.0 ? a : b) = m;
-    }
-    stepper.calc_state(0.5 * (a + b), mid);
-    return mid;
-}
-
-double cap(double phi) {
-    const double c = std::cos(phi);
-    return pi * (1 - c) * (1 - c) * (2 + c) / 3.0;
-}
 
 } // namespace
 
@@ -117,7 +81,7 @@ TEST_CASE("Exact sphere-wall bridge: the ODE meets the wall at theta and the sph
                 CHECK(c[2] == Approx(0.5 * pi - phi - theta).margin(1e-9));
                 CHECK(w[2] == Approx(0.5 * pi - theta).margin(1e-8)); // seen from the wall
                 CHECK(c[0] - w[0] == Approx(b.gap_hat + 1.0 - std::cos(phi)).epsilon(1e-9));
-                CHECK(c[3] - w[3] - cap(phi) == Approx(v).epsilon(1e-8));
+                CHECK(c[3] + w[3] - cap(phi) == Approx(v).epsilon(1e-8));
             }
         }
 }

@@ -3,7 +3,8 @@
 // integration of Eq. 2.1 from the neck to both spheres.
 #include <cohesive/bridge/liquid/laplace_young.hpp>
 
-#include <boost/numeric/odeint.hpp>
+#include "meridian.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -14,40 +15,11 @@ using namespace cohesive;
 
 namespace {
 
-const double pi = std::acos(-1.0);
-const double deg = pi / 180.0;
-
-// x, y, inclination alpha and pi * integral of y^2 dx along the meridian by arc length from
-// the neck (Eq. 2.1: d(alpha)/ds = 2 H + cos(alpha) / y), on the side dir = +1 or -1, until y
-// reaches y_target.
-using State = std::array<double, 4>;
-State integrate_to_radius(double h, double y_m, double y_target, double dir) {
-    namespace odeint = boost::numeric::odeint;
-    const auto rhs = [h, dir](const State& u, State& du, double) {
-        du[0] = dir * std::cos(u[2]);
-        du[1] = std::sin(u[2]);
-        du[2] = 2.0 * h + std::cos(u[2]) / u[1];
-        du[3] = pi * u[1] * u[1] * std::cos(u[2]);
-    };
-    auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
-    stepper.initialize(State{0.0, y_m, 0.0, 0.0}, 0.0, 1e-4 * y_m);
-    while (stepper.current_state()[1] < y_target)
-        stepper.do_step(rhs);
-    double a = stepper.previous_time(), b = stepper.current_time();
-    State mid{};
-    for (int i = 0; i < 100; ++i) {
-        const double m = 0.5 * (a + b);
-        stepper.calc_state(m, mid);
-        (mid[1] < y_target ? a : b) = m;
-    }
-    stepper.calc_state(0.5 * (a + b), mid);
-    return mid;
-}
-
-double cap(double phi) {
-    const double c = std::cos(phi);
-    return pi * (1 - c) * (1 - c) * (2 + c) / 3.0;
-}
+using meridian::cap;
+using meridian::deg;
+using meridian::integrate_to_radius;
+using meridian::pi;
+using meridian::State;
 
 } // namespace
 

@@ -6,6 +6,8 @@
 // through the transition phi + theta = 90 deg, where the waist sits on the contact line.
 #include <cohesive/bridge/liquid/laplace_young.hpp>
 
+#include "meridian.hpp"
+
 #include <boost/numeric/odeint.hpp>
 #include <catch2/catch.hpp>
 
@@ -17,14 +19,10 @@ using namespace cohesive;
 
 namespace {
 
-const double pi = std::acos(-1.0);
-const double deg = pi / 180.0;
+using meridian::cap;
+using meridian::deg;
+using meridian::pi;
 const auto sw = BridgeGeometry::sphere_wall;
-
-double cap(double phi) {
-    const double c = std::cos(phi);
-    return pi * (1 - c) * (1 - c) * (2 + c) / 3.0;
-}
 
 bool waist_beyond_contact(const LaplaceYoungBridge& b, double theta) {
     return b.filling_angle + theta > 0.5 * pi;
