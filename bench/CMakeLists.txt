@@ -8,3 +8,12 @@ foreach(_src IN LISTS _cohesive_bench_sources)
                           benchmark::benchmark)
     target_include_directories(bench_${_stem} PRIVATE ${PROJECT_SOURCE_DIR}/examples/common)
 endforeach()
+# The program that writes the table's data header lives beside it.
+add_executable(bench_tabulated_exact_generate
+               ${PROJECT_SOURCE_DIR}/include/cohesive/bridge/liquid/detail/tabulated_exact_generate.cpp)
+target_link_libraries(bench_tabulated_exact_generate PRIVATE cohesive::cohesive cohesive_warnings)
+
+# The exact Laplace-Young solver held to its recorded bridges (bridge_exact_check.cpp, ~4 s).
+add_test(NAME bridge_exact_check
+         COMMAND bench_bridge_exact_check check ${CMAKE_CURRENT_SOURCE_DIR}/bridge_exact_reference.csv)
+set_tests_properties(bridge_exact_check PROPERTIES LABELS "bridge")
