@@ -3,7 +3,7 @@
 include(CMakePackageConfigHelpers)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cohesive
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(TARGETS cohesive EXPORT cohesiveTargets)
 install(EXPORT cohesiveTargets NAMESPACE cohesive::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cohesive)

@@ -14,6 +14,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace cohesive;
@@ -76,9 +77,13 @@ TEST_CASE("adhesion: van der Waals acts up to its cut-off, and in contact as DMT
     }
 }
 
-TEST_CASE("adhesion: van der Waals rejects a cut-off inside the minimum separation") {
+TEST_CASE("adhesion: van der Waals rejects a cut-off inside the minimum separation or infinite") {
     CHECK_THROWS_AS(VanDerWaals({.hamaker_constant = hamaker, .cutoff_distance = 1e-10}),
                     invalid_parameter);
+    // An infinite cut-off would be an infinite reach: neighbor lists of the whole box.
+    CHECK_THROWS_WITH(VanDerWaals({.hamaker_constant = hamaker,
+                                   .cutoff_distance = std::numeric_limits<double>::infinity()}),
+                      Catch::Contains("cutoff_distance") && Catch::Contains("finite"));
     CHECK_THROWS_AS(VanDerWaals({.hamaker_constant = -1.0, .cutoff_distance = 1e-8}),
                     invalid_parameter);
 }

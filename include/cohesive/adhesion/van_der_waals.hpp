@@ -20,6 +20,7 @@
 #include <cohesive/core/interaction.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace cohesive {
 
@@ -44,8 +45,10 @@ public:
         : a_(require_positive("hamaker_constant", p.hamaker_constant)),
           d_0_(require_positive("minimum_separation", p.minimum_separation)),
           d_max_(p.cutoff_distance) {
-        if (!(d_max_ > d_0_))
-            throw invalid_parameter("cutoff_distance", d_max_, "> minimum_separation (m)");
+        // A finite cut-off: it is the part's reach, which sizes the neighbor lists.
+        if (!(d_max_ > d_0_) || !std::isfinite(d_max_))
+            throw invalid_parameter("cutoff_distance", d_max_,
+                                    "finite and > minimum_separation (m)");
     }
 
     double hamaker_constant() const { return a_; }

@@ -56,7 +56,7 @@ concept PreparedForceModel = LiquidBridgeForceModel<M> && std::copyable<typename
 };
 
 // Throws invalid_parameter when (V^, theta) lies outside the model's range, unless
-// extrapolation is allowed; non-physical values (V^ <= 0, theta outside [0, pi/2)) always throw.
+// extrapolation is allowed; non-physical values (V^ <= 0, theta outside [0, pi/2]) always throw.
 inline void check_in_range(const ValidityRange& r, double volume_hat, double contact_angle,
                            Extrapolation extrapolation, const std::string& model) {
     require_positive("volume_hat", volume_hat);

@@ -11,7 +11,7 @@
 //    the law) and apart. At a negative gap (overlap) the pull is the contact value F(h = 0): the
 //    meniscus sits around the contact, and the overlap is the elastic part's business;
 //  - ruptures in update() once gap >= h_c; each particle gets back exactly the units it gave
-//    (the wall's drop goes back to the wall).
+//    (a wet wall's drop is drawn from no film: the wall never runs dry).
 // The force is the model's, in its dimensionless form F = pi R gamma F^(V / R^3, h / R, theta),
 // with the pair's radius R = 2 ri rj / (ri + rj) (twice the effective radius: R = r for equal
 // spheres, and for unequal spheres the equal pair with the same Derjaguin contact force
