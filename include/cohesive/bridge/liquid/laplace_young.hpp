@@ -151,6 +151,8 @@ public:
         // waist lies beyond the contact line.
         if (geometry_ == BridgeGeometry::sphere_wall)
             return y_m > std::cos(theta_) ? angle_member(std::asin(y_m)) : wall_neck_member(y_m);
+        if (radius_ratio_ > 0.0)
+            return unequal_member(y_m);
         if (y_m > std::cos(theta_))
             return barrel_member(y_m);
         return neck_member(y_m);
@@ -169,8 +171,7 @@ public:
         const laplace_young::TangentAngleProfile p(y_c * std::sin(psi_c) + h * y_c * y_c, h);
         if (!p.covers(psi_c, psi_w) || !(std::sin(psi_c) + 2.0 * h * y_c > 0.0))
             return std::nullopt;
-        const auto in = quadrature_ == Quadrature::standard ? p.integrate<31>(psi_c, psi_w, 1e-10)
-                                                            : p.integrate<61>(psi_c, psi_w, 1e-12);
+        const auto in = integrals(p, psi_c, psi_w);
         LaplaceYoungBridge b;
         b.status = BridgeStatus::bridge;
         b.filling_angle = b.filling_angle_2 = phi;
@@ -329,8 +330,6 @@ public:
     // Whether shape(y_m, phi, wall_root) is a bridge, without its integrals (the searches for
     // the edge of a sheet of shapes ask only that).
     bool has_shape(double y_m, double phi, WallRoot wall_root = WallRoot::near) const {
-        if (radius_ratio_ > 0.0)
-            return shape(y_m, phi, wall_root).has_value();
         const auto p = profile(y_m, phi);
         return p && wall_start(*p, y_m, wall_root);
     }
@@ -367,22 +366,11 @@ private:
         b.force_hat = 2.0 * p->first_integral(); // Eq. 2.7
         b.wall_radius_hat = start->wall_radius;
         b.filling_angle_2 = phi;
-        std::optional<SecondSphere> other;
-        if (radius_ratio_ > 0.0) {
-            other = second_sphere(y_m, p->mean_curvature(), phi);
-            if (!other)
-                return std::nullopt;
-        }
         const double from = start->arc, to = p->contact_arc();
-        const auto in = precision == Precision::scan          ? p->integrate<15>(from, to, 1e-6)
-                        : quadrature_ == Quadrature::standard ? p->integrate<31>(from, to, 1e-10)
-                                                              : p->integrate<61>(from, to, 1e-12);
+        const auto in = precision == Precision::scan ? p->integrate<15>(from, to, 1e-6)
+                                                     : integrals(*p, from, to);
         const double sphere_part = laplace_young::one_minus_cos(phi); // sphere surface to x_c
-        if (other) {
-            b.gap_hat = in.length - sphere_part + other->gap_part;
-            b.volume_hat = in.volume - laplace_young::cap_volume(phi) + other->volume_part;
-            b.filling_angle_2 = other->filling_angle;
-        } else if (geometry_ == BridgeGeometry::sphere_sphere) {
+        if (geometry_ == BridgeGeometry::sphere_sphere) {
             b.gap_hat = 2.0 * (in.length - sphere_part);
             b.volume_hat = 2.0 * (in.volume - laplace_young::cap_volume(phi)); // Eq. 2.6
         } else {
@@ -454,58 +442,129 @@ private:
         find_fold();
     }
 
-    // The half of an unequal bridge on sphere 2 (radius r = radius_ratio_), from the neck y_m
-    // of curvature H^ (both / R1) that meets sphere 1 at phi1: in R2's units the neck is
-    // y_m / r and the curvature H^ r. On a sphere the curvature of the profile through a
-    // given neck falls from +infinity at the neck to a minimum and rises to -1 / (y_c + y_m)
-    // where the contact reaches the bulge: phi2 is the root (TOMS 748) on the same side of that
-    // minimum as phi1 is on sphere 1, so that r = 1 gives phi2 = phi1.
-    struct SecondSphere {
-        double filling_angle, gap_part, volume_part; // gap and volume / R1, R1^3
-    };
-    double curvature_through(double y_m, double phi) const {
+    // Unequal spheres (Mikami 1998, Eqs. 2.1-2.3 on each sphere). The profile of neck y_m and
+    // curvature H^ meets a sphere of radius R at contact angle theta where the profile through
+    // that neck and the contact has curvature H^ (curvature_through, Eq. 2.3 with C at the
+    // neck). At fixed y_m that curvature falls from +infinity just above the neck to a minimum
+    // and rises again (at theta = 0 it only falls), so each H^ above the minimum meets the
+    // sphere twice: nearer the neck or farther. In R1's units sphere 2's minimum lies above
+    // sphere 1's (larger spheres have the higher minimum; every scan of the domain), so the
+    // shapes of neck y_m form one sheet on which phi2 runs over its whole range, through its
+    // minimum, while phi1 stays on the near side of its own: the family from contact (both
+    // near) continues on it where, at 40-60 deg, sphere 2's contact passes its minimum before
+    // the fold. At R2 = R1 the equal family's contacts pass both minima at once, where an
+    // asymmetric family (one contact past its minimum, the other not) branches off the
+    // symmetric one; for R2 > R1 the family from contact is the asymmetric one past that point.
+    double curvature_through(double y_m, double phi, double radius) const {
         const double y_c = std::sin(phi);
-        return laplace_young::NeckProfile(y_c, phi + theta_, y_c - y_m).mean_curvature();
+        return laplace_young::NeckProfile(y_c, phi + theta_, y_c - y_m / radius).mean_curvature() /
+               radius;
     }
-    std::optional<SecondSphere> second_sphere(double y_m, double h, double phi1) const {
-        const double r = radius_ratio_, y = y_m / r, target = h * r;
-        const double top = 0.5 * std::numbers::pi - theta_;
-        if (!(std::sin(top) > y * (1.0 + 1e-8)) || !(std::sin(top) > y_m * (1.0 + 1e-8)))
-            return std::nullopt;
-        const double step = 1e-6 * phi1;
-        const bool falling = curvature_through(y_m, std::min(phi1 + step, top)) <
-                             curvature_through(y_m, phi1 - step);
-        const double bottom = std::asin(y * (1.0 + 1e-9));
-        std::uintmax_t iterations = 200;
-        const double lowest =
-            boost::math::tools::brent_find_minima(
-                [&](double phi) { return curvature_through(y, phi); }, bottom, top, 52, iterations)
-                .first;
-        const auto curvature_excess = [&](double phi) {
-            return curvature_through(y, phi) - target;
+
+    // One sphere's side of an unequal bridge (radius / R1), from the neck to its contact: the
+    // axial length beyond the sphere's surface and the volume beyond its cap (Eq. 2.6), / R1 and
+    // R1^3, and the profile (in the sphere's units).
+    struct Side {
+        laplace_young::NeckProfile profile;
+        double length, volume;
+    };
+    Side unequal_side(double y_m, double phi, double radius) const {
+        const double y_c = std::sin(phi);
+        const laplace_young::NeckProfile p(y_c, phi + theta_, y_c - y_m / radius);
+        const auto in = integrals(p, 0.0, p.contact_arc());
+        const double r3 = radius * radius * radius;
+        return Side{p, radius * (in.length - laplace_young::one_minus_cos(phi)),
+                    r3 * (in.volume - laplace_young::cap_volume(phi))};
+    }
+
+    // The unequal shape of neck y_m meeting sphere 2 at phi2, with H^ from sphere 2 and phi1 the
+    // root (TOMS 748) of the same curvature on sphere 1 in [bottom, near_end] (near_end: sphere
+    // 1's curvature minimum); nothing when H^ lies outside sphere 1's range there.
+    std::optional<LaplaceYoungBridge> unequal_shape(double y_m, double phi2, double bottom,
+                                                    double near_end) const {
+        const double h = curvature_through(y_m, phi2, radius_ratio_);
+        const auto excess = [&](double phi) {
+            return curvature_through(y_m, phi, 1.0) - h;
         };
-        // phi1 next to the minimum (the side is then numerically moot): the other side.
-        double lo = falling ? bottom : lowest, hi = falling ? lowest : top;
-        double f_lo = curvature_excess(lo), f_hi = curvature_excess(hi);
-        if ((f_lo > 0.0) == (f_hi > 0.0)) {
-            lo = falling ? lowest : bottom;
-            hi = falling ? top : lowest;
-            f_lo = curvature_excess(lo);
-            f_hi = curvature_excess(hi);
-        }
-        if ((f_lo > 0.0) == (f_hi > 0.0))
+        const double f_lo = excess(bottom), f_hi = excess(near_end);
+        if (!(f_lo > 0.0) || !(f_hi <= 0.0))
             return std::nullopt;
+        double phi1 = near_end;
+        if (f_hi < 0.0) {
+            std::uintmax_t iterations = 200;
+            const auto r = boost::math::tools::toms748_solve(
+                excess, bottom, near_end, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(53),
+                iterations);
+            phi1 = 0.5 * (r.first + r.second);
+        }
+        const Side one = unequal_side(y_m, phi1, 1.0), two = unequal_side(y_m, phi2, radius_ratio_);
+        LaplaceYoungBridge b;
+        b.status = BridgeStatus::bridge;
+        b.filling_angle = phi1;
+        b.filling_angle_2 = phi2;
+        b.mean_curvature_hat = one.profile.mean_curvature();
+        b.neck_radius_hat = y_m;
+        b.force_hat = 2.0 * one.profile.first_integral(); // Eq. 2.7
+        b.gap_hat = one.length + two.length;
+        b.volume_hat = one.volume + two.volume;
+        return b;
+    }
+
+    // The unequal member of neck y_m: phi2 from just above the neck (both sides shrink to their
+    // contact lines: volume -> minus the caps) to the rising-side end phi2 + theta = pi/2, one
+    // root search (TOMS 748) on V - V^.
+    std::optional<LaplaceYoungBridge> unequal_member(double y_m) const {
+        const double r = radius_ratio_, top = 0.5 * std::numbers::pi - theta_;
+        if (!(std::sin(top) > y_m * (1.0 + 1e-8)))
+            return std::nullopt;
+        const double bottom = std::asin(y_m * (1.0 + 1e-9));
+        std::uintmax_t iterations = 200;
+        const double near_end = boost::math::tools::brent_find_minima(
+                                    [&](double phi) { return curvature_through(y_m, phi, 1.0); },
+                                    bottom, top, 52, iterations)
+                                    .first;
+        const double lo = std::asin(y_m / r * (1.0 + 1e-9));
+        const double caps =
+            laplace_young::cap_volume(bottom) + r * r * r * laplace_young::cap_volume(lo);
+        double hi = top;
+        auto end = unequal_shape(y_m, hi, bottom, near_end);
+        if (!end) {
+            double valid = lo;
+            while (hi - valid > 1e-12 * hi) {
+                const double mid = 0.5 * (valid + hi);
+                (unequal_shape(y_m, mid, bottom, near_end) ? valid : hi) = mid;
+            }
+            hi = valid;
+            end = unequal_shape(y_m, hi, bottom, near_end);
+        }
+        if (!end || end->volume_hat < volume_hat_)
+            return std::nullopt;
+        // Where sphere 1 cannot follow: next to the neck (H^ beyond its range) the bridge is the
+        // vanishing one, below V^; elsewhere the search must not settle (above V^).
+        const auto f = [&](double phi2) {
+            if (const auto s = unequal_shape(y_m, phi2, bottom, near_end))
+                return s->volume_hat - volume_hat_;
+            const bool vanishing =
+                curvature_through(y_m, phi2, r) > curvature_through(y_m, bottom, 1.0);
+            return (vanishing ? -caps : end->volume_hat) - volume_hat_;
+        };
         iterations = 200;
         const auto root = boost::math::tools::toms748_solve(
-            curvature_excess, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(53),
-            iterations);
-        const double phi = 0.5 * (root.first + root.second), y_c = std::sin(phi);
-        const laplace_young::NeckProfile p(y_c, phi + theta_, y_c - y);
-        const auto in = quadrature_ == Quadrature::standard
-                            ? p.integrate<31>(0.0, p.contact_arc(), 1e-10)
-                            : p.integrate<61>(0.0, p.contact_arc(), 1e-12);
-        return SecondSphere{phi, r * (in.length - laplace_young::one_minus_cos(phi)),
-                            r * r * r * (in.volume - laplace_young::cap_volume(phi))};
+            f, lo, hi, -caps - volume_hat_, end->volume_hat - volume_hat_,
+            boost::math::tools::eps_tolerance<double>(53), iterations);
+        const auto a = unequal_shape(y_m, root.first, bottom, near_end);
+        const auto b = unequal_shape(y_m, root.second, bottom, near_end);
+        if (!a || !b)
+            return std::nullopt;
+        return std::abs(a->volume_hat - volume_hat_) < std::abs(b->volume_hat - volume_hat_) ? a
+                                                                                             : b;
+    }
+
+    // The profile integrals at the quadrature asked for (NeckProfile or TangentAngleProfile).
+    template <class Profile>
+    laplace_young::ProfileIntegrals integrals(const Profile& p, double a, double b) const {
+        return quadrature_ == Quadrature::standard ? p.template integrate<31>(a, b, 1e-10)
+                                                   : p.template integrate<61>(a, b, 1e-12);
     }
 
     // The barrel (sphere-sphere) of bulge radius y_e in the constant-volume family: filling
@@ -514,7 +573,7 @@ private:
     // brackets the first sign change of V - V^, a root search closes it.
     std::optional<LaplaceYoungBridge> barrel_member(double y_e) const {
         const double lo = 0.5 * std::numbers::pi - theta_, hi = std::asin(y_e);
-        if (geometry_ != BridgeGeometry::sphere_sphere || radius_ratio_ > 0.0 || !(hi > lo))
+        if (geometry_ != BridgeGeometry::sphere_sphere || !(hi > lo))
             return std::nullopt;
         constexpr int samples = 16;
         double a = lo;
