@@ -466,9 +466,30 @@ int main(int argc, char** argv) {
           "Willett et al. 2000): F = pi R gamma F^(V / R^3, theta, h / R). Reference: the exact "
           "unequal-sphere solver (LaplaceYoungSolver::unequal_spheres); the rule is applied to "
           "the exact equal-sphere solver, so the numbers are the rule's own error. V^ = V / "
-          "R1^3 (R1 the smaller sphere) in {1e-4, 1e-3, 1e-2}, theta in {0, 10, 20, 30} deg (the "
-          "unequal solver refuses 40 deg), 20 gaps h = k h_c / 20 with "
-          "h_c the exact unequal rupture gap.\n\n"
+          "R1^3 (R1 the smaller sphere) in {1e-4, 1e-3, 1e-2}, theta in {0, 10, ..., 60} deg, 20 "
+          "gaps h = k h_c / 20 with h_c the exact unequal rupture gap.\n\n"
+          "The exact unequal solver: the profile of neck y_m and curvature H^ meets a sphere at "
+          "contact angle theta where the profile through that neck and the contact has curvature "
+          "H^; at fixed y_m that curvature falls from +infinity just above the neck to a minimum "
+          "and rises again, so each H^ meets a sphere twice, nearer the neck or farther. The "
+          "member of neck y_m is one root search on the filling angle phi2 of the larger sphere "
+          "over its whole range (H^ from it), phi1 the near root on the smaller sphere, whose "
+          "minimum lies lower. From about 35 deg the family passes sphere 2's minimum before the "
+          "fold. At R2 = R1 both contacts reach their minima at once, where an asymmetric family "
+          "branches off the symmetric one; the unequal family (R2 >= R1) follows the asymmetric "
+          "one, whose gap falls from there, so its rupture gap is shorter than the equal solver's "
+          "symmetric fold (V^ = 1e-3: 1.7 % at 40 deg, 12 % at 60 deg). The R2 / R1 = 1 row "
+          "measures that difference; below it the forces agree. Domain: R2 / R1 >= 1 (tested "
+          "1-4 and 1e2-1e3, the wall limit), theta 0-60 deg, V^ in [1e-5, 0.03]; V^ = 0.1 up to "
+          "52.5 deg (from 55 deg near contact refused); barrels and meridians whose neck leaves "
+          "the liquid are refused. Tested in tests/bridge/liquid_models/unequal_spheres_test.cpp: "
+          "an odeint integration from the neck meets both spheres at theta with the solved gap "
+          "and volume to the fold (R2 / R1 1.5, 2, 4; 0-60 deg; V^ 1e-5 to 1e-2: contact angle "
+          "within 5e-10 rad, length 4e-11, volume 1.1e-10), the force on both contact lines "
+          "equals the force at the neck (1.6e-15), the pull is dE/dh (1e-6), standard and fine "
+          "quadrature agree (force 4.7e-14, rupture gap 1.1e-15), and R2 -> infinity tends to the "
+          "sphere-wall bridge. Cost: about 13 ms to build a solver (its fold) and 4 ms per gap, "
+          "against 1.4 ms to build an equal-sphere one.\n\n"
           "| R2 / R1 | points | force error max | force error RMS | worst at | rupture-gap "
           "error max |\n|---|---|---|---|---|---|\n";
     for (const double ratio : {1.0, 1.5, 2.0, 4.0}) {
@@ -477,7 +498,7 @@ int main(int argc, char** argv) {
         std::string worst;
         const double radius = 2.0 * ratio / (1.0 + ratio); // R / R1
         for (const double v : {1e-4, 1e-3, 1e-2})
-            for (const double d : {0.0, 10.0, 20.0, 30.0}) {
+            for (const double d : {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0}) {
                 const auto exact = cohesive::LaplaceYoungSolver::unequal_spheres(ratio, v, d * deg);
                 const cohesive::LaplaceYoungSolver rule(BridgeGeometry::sphere_sphere,
                                                         v / (radius * radius * radius), d * deg);

@@ -33,7 +33,9 @@
 // liquid or beyond the sphere's contact line) to a fold with a neck, the wall met before or past
 // the profile's steepest point (wall_member): every V^ for theta <= 70 deg (bench_bridge_domain;
 // tested to 60 deg: tests/bridge/liquid_models/wall_waist_test.cpp), some large V^ refused from
-// 72.5 deg; unequal spheres: necks, theta up to 30 deg; every geometry: V^ >= 1e-11. Outside,
+// 72.5 deg; unequal spheres (unequal_member): necks, every V^ in [1e-5, 0.03] for theta <= 60
+// deg and R2 / R1 in [1, 6] (a scan by 5 deg and half decades), V^ = 0.1 to 52.5 deg (from 55
+// deg refused near contact); every geometry: V^ >= 1e-11. Outside,
 // the constructor throws invalid_parameter rather than answering wrongly.
 //
 // Negative gap (overlap): the solver has no geometry for interpenetrating spheres; at_gap()
@@ -96,8 +98,10 @@ public:
     // Unequal spheres, radii R1 and R2 = radius_ratio R1 >= R1: the same profile meets both
     // with contact angle theta (Mikami 1998, Eqs. 2.1-2.7; the second contact fixes the second
     // filling angle). Lengths / R1, V^ = V / R1^3, F^ = F / (pi R1 gamma); filling_angle is on
-    // sphere 1, filling_angle_2 on sphere 2. Bridges with a neck only (no barrels), the neck
-    // meeting sphere 2 on its rising side.
+    // sphere 1, filling_angle_2 on sphere 2. Bridges with a neck between the spheres, both met on
+    // the neck's rising side (no barrels, no meridian whose neck leaves the liquid). At R2 = R1
+    // from about 35 deg the rupture gap is the point where the asymmetric family branches off
+    // the equal solver's symmetric one, short of its fold (unequal_member).
     static LaplaceYoungSolver unequal_spheres(double radius_ratio, double volume_hat,
                                               double contact_angle,
                                               Quadrature quadrature = Quadrature::standard) {
