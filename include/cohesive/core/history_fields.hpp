@@ -64,53 +64,72 @@ concept FixedVector = std::is_base_of_v<Eigen::MatrixBase<T>, T> && T::ColsAtCom
 template <class T>
 concept HistoryLeaf = std::is_arithmetic_v<T> || std::is_enum_v<T>;
 
+// Strings are built by appending: GCC 12 warns falsely (-Wrestrict) on "..." + std::string&&
+// at -O3.
 template <class T>
 std::string leaf_layout() {
-    if constexpr (std::is_enum_v<T>)
-        return "enum" + leaf_layout<std::underlying_type_t<T>>();
-    else if constexpr (std::is_same_v<T, bool>)
-        return "bool";
-    else
-        return (std::is_floating_point_v<T> ? "f"
-                : std::is_signed_v<T>       ? "i"
-                                            : "u") +
-               std::to_string(8 * sizeof(T));
+    std::string s;
+    if constexpr (std::is_enum_v<T>) {
+        s = "enum";
+        s += leaf_layout<std::underlying_type_t<T>>();
+    } else if constexpr (std::is_same_v<T, bool>) {
+        s = "bool";
+    } else {
+        constexpr int size = sizeof(T) == 1 ? 0 : sizeof(T) == 2 ? 1 : sizeof(T) == 4 ? 2 : 3;
+        constexpr const char* names[3][4] = {
+            {"f8", "f16", "f32", "f64"}, {"i8", "i16", "i32", "i64"}, {"u8", "u16", "u32", "u64"}};
+        s = names[std::is_floating_point_v<T> ? 0 : std::is_signed_v<T> ? 1 : 2][size];
+    }
+    return s;
 }
 } // namespace detail
 
 // The layout of a history, a field or a tuple of histories, as a file records it.
 template <class T>
 std::string history_layout() {
+    std::string s;
     if constexpr (detail::HistoryLeaf<T>) {
-        return detail::leaf_layout<T>();
+        s = detail::leaf_layout<T>();
     } else if constexpr (detail::FixedVector<T>) {
-        return detail::leaf_layout<typename T::Scalar>() + "x" +
-               std::to_string(T::RowsAtCompileTime);
+        s = detail::leaf_layout<typename T::Scalar>();
+        s += 'x';
+        s += std::to_string(T::RowsAtCompileTime);
     } else if constexpr (detail::is_tuple<T>::value) {
-        return std::apply(
-            [](const auto&... e) {
-                std::string s;
-                ((s += (s.empty() ? "" : " ") + history_layout<std::decay_t<decltype(e)>>()), ...);
-                return s;
+        std::apply(
+            [&](const auto&... e) {
+                const auto add = [&](const std::string& element) {
+                    if (!s.empty())
+                        s += ' ';
+                    s += element;
+                };
+                (add(history_layout<std::decay_t<decltype(e)>>()), ...);
             },
             T{});
     } else {
         static_assert(HistoryWithFields<T>, "a saved history lists its fields()");
-        std::string s;
-        if constexpr (NamedHistory<T>)
-            s = std::string(T::format.name) + "/" + std::to_string(T::format.version);
-        s += "(";
+        if constexpr (NamedHistory<T>) {
+            s = T::format.name;
+            s += '/';
+            s += std::to_string(T::format.version);
+        }
+        s += '(';
+        bool first = true;
+        const auto add = [&](std::string_view name, const std::string& layout) {
+            if (!first)
+                s += ',';
+            first = false;
+            s += name;
+            s += ':';
+            s += layout;
+        };
         std::apply(
             [&](const auto&... f) {
-                bool first = true;
-                ((s += (first ? "" : ",") + std::string(f.name) + ":" +
-                       history_layout<std::decay_t<decltype(T{}.*(f.member))>>(),
-                  first = false),
-                 ...);
+                (add(f.name, history_layout<std::decay_t<decltype(T{}.*(f.member))>>()), ...);
             },
             T::fields());
-        return s + ")";
+        s += ')';
     }
+    return s;
 }
 
 // The layouts of a contact law's parts, one per part in the law's order (a ContactLaw's
