@@ -6,6 +6,7 @@
 
 #include "../gas/coupling.hpp"
 #include "../gas/fluidized_bed.hpp"
+#include "cell_vtk.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -29,38 +30,18 @@ void write_cell_png(const std::filesystem::path& file, const std::vector<double>
                     const std::array<int, 3>& cells, int dimension, double lo, double hi,
                     int scale = 8);
 
-// Legacy VTK STRUCTURED_POINTS with the gas fields as CELL_DATA.
+// The gas fields of the coupling's last step as a legacy VTK file (cell_vtk.hpp), to 6 digits.
 template <int Dim, class Drag>
 void write_gas_vtk(const std::filesystem::path& file, const GasCoupling<Dim, Drag>& c) {
-    const auto& g = c.grid();
     const auto& s = c.solver();
-    std::ofstream o(file);
-    o << "# vtk DataFile Version 3.0\nsafire gas cells\nASCII\nDATASET STRUCTURED_POINTS\n";
-    o << "DIMENSIONS " << g.cells(0) + 1 << " " << g.cells(1) + 1 << " "
-      << (Dim == 3 ? g.cells(2) + 1 : 2) << "\n";
-    o << "ORIGIN " << g.origin(0) << " " << g.origin(1) << " " << (Dim == 3 ? g.origin(2) : 0.0)
-      << "\n";
-    o << "SPACING " << g.spacing(0) << " " << g.spacing(1) << " "
-      << (Dim == 3 ? g.spacing(2) : g.depth()) << "\n";
-    const std::size_t n = g.cell_count();
-    o << "CELL_DATA " << n << "\n";
-    const auto scalar = [&](const char* name, auto value) {
-        o << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
-        for (std::size_t k = 0; k < n; ++k)
-            o << value(k) << "\n";
-    };
-    const auto vector = [&](const char* name, auto value) {
-        o << "VECTORS " << name << " double\n";
-        for (std::size_t k = 0; k < n; ++k)
-            o << value(k, 0) << " " << value(k, 1) << " " << (Dim == 3 ? value(k, 2) : 0.0) << "\n";
-    };
-    scalar("voidage", [&](std::size_t k) { return s.voidage()[k]; });
-    scalar("pressure_Pa", [&](std::size_t k) { return s.pressure()[k]; });
-    scalar("granular_temperature_m2_s2",
-           [&](std::size_t k) { return c.granular_temperature()[k]; });
-    vector("gas_velocity_m_s", [&](std::size_t k, int a) { return s.cell_velocity(a, k); });
-    vector("particle_velocity_m_s",
-           [&](std::size_t k, int a) { return c.mean_particle_velocity(a, k); });
+    CellVtk<Dim> vtk(file, c.grid(), "safire gas cells", 6);
+    vtk.scalar("voidage", [&](std::size_t k) { return s.voidage()[k]; });
+    vtk.scalar("pressure_Pa", [&](std::size_t k) { return s.pressure()[k]; });
+    vtk.scalar("granular_temperature_m2_s2",
+               [&](std::size_t k) { return c.granular_temperature()[k]; });
+    vtk.vector("gas_velocity_m_s", [&](std::size_t k, int a) { return s.cell_velocity(a, k); });
+    vtk.vector("particle_velocity_m_s",
+               [&](std::size_t k, int a) { return c.mean_particle_velocity(a, k); });
 }
 
 } // namespace safire::gas
