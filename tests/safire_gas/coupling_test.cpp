@@ -1,60 +1,18 @@
 // Voidage (Eq. 3.1) and the drag coupling with fixed or prescribed-motion particles: Ergun's
 // pressure drop through a packed bed, the force bookkeeping, d(eps)/dt of a moving bed.
 
-#include <gas/coupling.hpp>
+#include "lattice_bed.hpp"
 
-#include <cohesive/fluidization/drag_ergun_wen_yu.hpp>
 #include <cohesive/fluidization/ergun.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
-#include <random>
 
 using namespace safire::gas;
-using cohesive::Vec;
+using namespace safire::gas::testing;
 namespace fl = cohesive::fluidization;
-
-namespace {
-constexpr GasProperties air{1.15, 1.75e-5}; // Mikami 1998, Table 3.1
-constexpr double dp = 1e-3, cell = 3.6e-3;  // 1 mm particles, cells of 3.6 d_p
-
-// Spheres on a square lattice of pitch 1.2 d_p, three per cell and axis, filling `rows` cell
-// rows of an nx-wide 2D bed; jitter (m) displaces each one at random.
-struct Bed {
-    std::vector<Vec<2>> x, v;
-    std::vector<double> r;
-};
-Bed lattice_bed(int nx, int rows, double jitter, unsigned seed = 7) {
-    Bed b;
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(-jitter, jitter);
-    for (int j = 0; j < 3 * rows; ++j)
-        for (int i = 0; i < 3 * nx; ++i) {
-            b.x.push_back(Vec<2>{(i + 0.5) * 1.2e-3 + u(gen), (j + 0.5) * 1.2e-3 + u(gen)});
-            b.v.push_back(Vec<2>::Zero());
-            b.r.push_back(0.5 * dp);
-        }
-    return b;
-}
-
-using Coupling = GasCoupling<2, fl::ErgunWenYuDrag>;
-Coupling make_coupling(int nx, int ny, double superficial) {
-    StaggeredGrid<2> grid({nx, ny}, {nx * cell, ny * cell}, {0.0, 0.0}, dp);
-    InflowPlan<2> plan;
-    plan.distributor.initial = superficial;
-    Inflow<2> inflow(grid, plan);
-    return Coupling(SimpleSolver<2>(grid, air), std::move(inflow),
-                    fl::ErgunWenYuDrag(fl::Gas{air.density, air.viscosity}));
-}
-double total_volume(const Bed& b) {
-    double v = 0.0;
-    for (double r : b.r)
-        v += cohesive::sphere_volume(r);
-    return v;
-}
-} // namespace
 
 TEST_CASE("sphere split: the cap fraction against quadrature of the sphere's slices") {
     // Volume below the plane z = s r: integral of pi (r^2 - z^2) dz from -r to s r.
