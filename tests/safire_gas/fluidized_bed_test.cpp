@@ -5,6 +5,7 @@
 #include "small_bed.hpp"
 
 #include <gas/fluidized_bed.hpp>
+#include <io/average_output.hpp>
 #include <io/gas_state.hpp>
 
 #include <cohesive/fluidization/ergun.hpp>
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -25,6 +28,11 @@ using namespace safire::gas;
 namespace {
 using testing::small_bed;
 using testing::with_settled_bed;
+
+std::string file_bytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 // Height of the settled bed: the mean of the highest particles' tops in each gas column.
 template <class E>
@@ -160,11 +168,21 @@ TEST_CASE("lagged coupling: an error on the particles' thread reaches the caller
 
 TEST_CASE("a gas checkpoint continues the bed bit for bit and only with its own particles") {
     // Sequential coupling here; the lagged one end to end in cli_tests.cmake (`safire run
-    // --restart`).
-    const Scene scene = parse_scene(small_bed(500, "superficial_velocity = 0.9\n"));
+    // --restart`). Time averages from 0.16 s (the bed settles to 0.15 s), every fourth gas step:
+    // the checkpoint at 0.17 s falls between two samples (39 gas steps after `from`), so the
+    // restart must also keep their phase.
+    const std::string gas = "superficial_velocity = 0.9\n[gas.averages]\nfrom = 0.16\nevery = 4\n";
+    const Scene scene = parse_scene(small_bed(500, gas));
     const GasScene g = read_gas_scene(scene);
     const auto dir = std::filesystem::temp_directory_path() / "safire_gas_checkpoint_test";
     const auto particles_file = dir / "checkpoint.state", gas_file = dir / "gas.state";
+    // The averages' files of a bed, as bytes.
+    const auto averages = [&](const auto& bed, const std::string& name) {
+        const auto csv = dir / (name + ".csv"), vtk = dir / (name + ".vtk");
+        write_average_csv(csv, bed.coupling().grid(), bed.averages());
+        write_average_vtk(vtk, bed.coupling().grid(), bed.averages());
+        return std::pair{file_bytes(csv), file_bytes(vtk)};
+    };
     with_settled_bed(scene, [&](auto& engine, double t0) {
         using E = std::decay_t<decltype(engine)>;
         // Every pressure sample, then every coordinate.
@@ -177,24 +195,39 @@ TEST_CASE("a gas checkpoint continues the bed bit for bit and only with its own 
             return out;
         };
         with_drag(g, [&](auto drag) {
-            FluidizedBed bed(engine, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+            const VelocitySchedule u0{g.superficial_velocity};
+            FluidizedBed bed(engine, scene, g, u0, drag, g.averages);
             bed.advance_to(t0 + 0.02);
             commit_checkpoint({{particles_file, state_image(engine, law_name_of(engine))},
                                gas_state_image(bed, gas_file)});
+            REQUIRE(bed.averages().samples() > 0);
             bed.advance_to(t0 + 0.04);
 
             E restarted = std::get<E>(make_engine(scene));
             load_state(restarted, law_name_of(restarted), particles_file);
-            FluidizedBed again(restarted, scene, g, VelocitySchedule{g.superficial_velocity}, drag);
+            FluidizedBed again(restarted, scene, g, u0, drag, g.averages);
             load_gas_state(again, gas_file);
             again.advance_to(t0 + 0.04);
             CHECK(trace(again) == trace(bed));
+            CHECK(again.averages().samples() == bed.averages().samples());
+            CHECK(averages(again, "restarted") == averages(bed, "uninterrupted"));
+
+            // The checkpoint under other averages, or none.
+            for (const AverageSettings other :
+                 {AverageSettings{true, 0.16, 3}, AverageSettings{}}) {
+                E fourth = std::get<E>(make_engine(scene));
+                load_state(fourth, law_name_of(fourth), particles_file);
+                FluidizedBed changed(fourth, scene, g, u0, drag, other);
+                CHECK_THROWS_WITH(load_gas_state(changed, gas_file),
+                                  Catch::Contains("the checkpoint's gas.averages are from") &&
+                                      Catch::Contains("every 4 gas steps"));
+            }
 
             // The particles of another step.
             CHECK_THROWS_WITH(load_gas_state(bed, gas_file),
                               Catch::Contains("the particles' checkpoint is of step"));
             // The particles of the checkpoint in a gas of another grid.
-            std::string text = small_bed(500, "superficial_velocity = 0.9\n");
+            std::string text = small_bed(500, gas);
             const std::string cells = "cells = [7, 28]";
             text.replace(text.find(cells), cells.size(), "cells = [7, 27]");
             const Scene other = parse_scene(text);
@@ -203,6 +236,14 @@ TEST_CASE("a gas checkpoint continues the bed bit for bit and only with its own 
             load_state(third, law_name_of(third), particles_file);
             FluidizedBed coarser(third, other, og, VelocitySchedule{og.superficial_velocity}, drag);
             CHECK_THROWS_WITH(load_gas_state(coarser, gas_file), Catch::Contains("another grid"));
+            // A gas checkpoint of the format before the averages.
+            {
+                std::fstream f(gas_file, std::ios::in | std::ios::out | std::ios::binary);
+                f.seekp(6);
+                f.write("02", 2);
+            }
+            CHECK_THROWS_WITH(load_gas_state(again, gas_file),
+                              Catch::Contains("format 02") && Catch::Contains("reads format 03"));
         });
     });
     std::filesystem::remove_all(dir);

@@ -113,6 +113,26 @@ TEST_CASE("[gas]: bad tables are refused with the key named") {
               .min_voidage == 0.99);
 }
 
+TEST_CASE("[gas.averages]: off unless given, from required, every gas step sampled by default") {
+    const std::string cells = "[gas]\ncells = [41, 105]\n";
+    CHECK_FALSE(gas::read_gas_scene(scene_with_gas(cells)).averages.enabled);
+    const auto a =
+        gas::read_gas_scene(scene_with_gas(cells + "[gas.averages]\nfrom = 0.5\n")).averages;
+    CHECK(a.enabled);
+    CHECK(a.from == 0.5);
+    CHECK(a.every == 1);
+    CHECK(gas::read_gas_scene(scene_with_gas(cells + "[gas.averages]\nfrom = 0\nevery = 20\n"))
+              .averages.every == 20);
+    for (const auto& [table, key] : std::vector<std::pair<std::string, std::string>>{
+             {"every = 2\n", "missing key gas.averages.from"},
+             {"from = -0.1\n", "gas.averages.from = -0.1"},
+             {"from = 0.5\nevery = 0\n", "gas.averages.every = 0"},
+             {"from = 0.5\nevery = 2.5\n", "gas.averages.every = 2.5"},
+             {"from = 0.5\nstart = 1\n", "unknown key 'gas.averages.start'"}})
+        CHECK_THROWS_WITH(gas::read_gas_scene(scene_with_gas(cells + "[gas.averages]\n" + table)),
+                          Catch::Contains(key));
+}
+
 TEST_CASE("[gas]: start_up_time raises u0 linearly from zero, for run and umf alike") {
     const auto s = scene_with_gas("[gas]\ncells = [41, 105]\ninlet = \"nozzles\"\n"
                                   "superficial_velocity = 1.2\nstart_up_time = 0.2\n"

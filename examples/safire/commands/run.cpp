@@ -5,16 +5,18 @@
 // (pressure_drop.csv, pressure_drop.png), gas maps (gas_NNNN.vtk every output.vtk_every;
 // voidage_NNNN.png and the particles' snapshot bed_NNNN.png, the centre slice of a 3D bed, every
 // output.png_every), the bed's time series (series.csv, every output.csv_every: bridges, necks,
-// liquid; driver.hpp) and summary.txt; prints the summary (--json: as JSON). Every
-// output.checkpoint_every it saves the particles (checkpoint.state) and the gas
-// (gas_checkpoint.state, gas_state.hpp); --restart continues the last checkpoint to --duration
-// as if the run had not stopped: the same outputs, to the bit, and the summary of the whole run
-// (its wall time and gas share are the restarted part's). --energy-balance books the particles'
-// energy over the run (Engine::track_energy; from the restart, for a restarted run) and adds it
-// to the summary.
+// liquid; driver.hpp) and summary.txt; with [gas.averages], the time averages per gas cell at
+// the end (averages.vtk, averages.csv; io/average_output.hpp); prints the summary (--json: as
+// JSON). Every output.checkpoint_every it saves the particles (checkpoint.state) and the gas
+// (with the averages' sums: gas_checkpoint.state, gas_state.hpp); --restart continues the last
+// checkpoint to --duration as if the run had not stopped: the same outputs, to the bit, and the
+// summary of the whole run (its wall time and gas share are the restarted part's).
+// --energy-balance books the particles' energy over the run (Engine::track_energy; from the
+// restart, for a restarted run) and adds it to the summary.
 
 #include "../dem/engine_variant.hpp"
 #include "../gas/fluidized_bed.hpp"
+#include "../io/average_output.hpp"
 #include "../io/gas_output.hpp"
 #include "../io/gas_state.hpp"
 #include "../io/progress.hpp"
@@ -40,6 +42,23 @@ std::string numbered(const char* stem, long k, const char* ext) {
     return name;
 }
 
+// Writes the time averages, if any gas step was sampled, and names the files in the summary.
+template <class Bed>
+void report_averages(Report& r, const Bed& bed, const std::filesystem::path& out) {
+    const auto& avg = bed.averages();
+    r.add_integer("averaged_gas_steps", avg.samples());
+    if (avg.samples() == 0) {
+        const std::string why = "not written: no gas step began at or after gas.averages.from";
+        r.add_text("averages_csv", why);
+        r.add_text("averages_vtk", why);
+        return;
+    }
+    gas::write_average_csv(out / "averages.csv", bed.coupling().grid(), avg);
+    gas::write_average_vtk(out / "averages.vtk", bed.coupling().grid(), avg);
+    r.add_text("averages_csv", (out / "averages.csv").string());
+    r.add_text("averages_vtk", (out / "averages.vtk").string());
+}
+
 std::string run_bed(const std::vector<std::string>& args) {
     auto [scene, options] = scene_command_line("run", args, {"threads", "duration"},
                                                {"json", "restart", "energy-balance"});
@@ -52,6 +71,12 @@ std::string run_bed(const std::vector<std::string>& args) {
     if (!(duration > g.start_up_time)) {
         std::ostringstream why;
         why << "option --duration: must be longer than gas.start_up_time (" << g.start_up_time
+            << " s)";
+        throw usage_error(why.str());
+    }
+    if (g.averages.enabled && !(duration > g.averages.from)) {
+        std::ostringstream why;
+        why << "option --duration: must be longer than gas.averages.from (" << g.averages.from
             << " s)";
         throw usage_error(why.str());
     }
@@ -73,7 +98,7 @@ std::string run_bed(const std::vector<std::string>& args) {
         if (energy_balance)
             engine.track_energy();
         return gas::with_drag(g, [&](auto drag) {
-            gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag);
+            gas::FluidizedBed bed(engine, scene, g, g.run_schedule(), drag, g.averages);
             if (restart)
                 gas::load_gas_state(bed, checkpoint[1]);
             std::optional<SeriesCsv<std::decay_t<decltype(engine)>>> series;
@@ -148,6 +173,8 @@ std::string run_bed(const std::vector<std::string>& args) {
             r.add_text("pressure_drop_csv", (out / "pressure_drop.csv").string());
             if (series)
                 r.add_text("series_csv", (out / "series.csv").string());
+            if (g.averages.enabled)
+                report_averages(r, bed, out);
             r.add_text("pressure_drop_png", plotted ? (out / "pressure_drop.png").string()
                                                     : "not drawn: gnuplot not found");
             std::ofstream(out / "summary.txt") << r.str(false);

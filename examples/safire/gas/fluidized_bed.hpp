@@ -3,7 +3,8 @@
 // Fig. 3.2: voidage, drag, gas, particle motion). Every step_ratio particle steps the gas takes
 // one step of step_ratio * dt from the particles' state, and the fluid forces act on the
 // particles, unchanged, during the next step_ratio particle steps. Records the bed pressure
-// drop at every gas step. Two orders (GasScene::coupling):
+// drop at every gas step and, when asked, the time averages per cell (time_averages.hpp) of
+// the cell fields each gas step starts from. Two orders (GasScene::coupling):
 //   - sequential (the thesis'): the gas steps first, the particles then take the forces of the
 //     gas it leaves;
 //   - lagged: the particles take the forces of the gas as the step before left it (its drag
@@ -18,6 +19,7 @@
 #include "../io/gas_scene.hpp"
 #include "../io/scene.hpp"
 #include "coupling.hpp"
+#include "time_averages.hpp"
 
 #include <cohesive/fluidization/drag_di_felice.hpp>
 #include <cohesive/fluidization/drag_ergun_wen_yu.hpp>
@@ -81,13 +83,15 @@ public:
     static constexpr int Dim = E::dimension;
     using clock = std::chrono::steady_clock;
 
-    // `inlet`: the superficial velocity through the scene's inlet against time.
+    // `inlet`: the superficial velocity through the scene's inlet against time; `averages`:
+    // the time averages to take (none by default).
     FluidizedBed(E& engine, const Scene& scene, const GasScene& g, const VelocitySchedule& inlet,
-                 Drag drag)
+                 Drag drag, AverageSettings averages = {})
         : engine_(engine), step_ratio_(g.step_ratio), order_(g.coupling),
           coupling_(SimpleSolver<Dim>(g.grid<Dim>(scene), g.gas, g.solver),
                     Inflow<Dim>(g.grid<Dim>(scene), g.inflow_plan<Dim>(scene, inlet)),
-                    std::move(drag), CouplingSettings{g.min_voidage, scene.gravity}) {
+                    std::move(drag), CouplingSettings{g.min_voidage, scene.gravity}),
+          averages_(averages, coupling_.grid().cell_count()) {
         coupling_.check_particles(engine_.radii());
         engine_.set_wall_openings(plate_openings<Dim>(
             coupling_.inflow().plan(), engine_.config().walls.at(distributor_wall<Dim>)));
@@ -96,7 +100,7 @@ public:
     // One gas step and step_ratio particle steps.
     StepReport step() {
         const double dt_gas = step_ratio_ * engine_.time_step();
-        const double t_end = engine_.time() + dt_gas;
+        const double t_start = engine_.time(), t_end = t_start + dt_gas;
         // A lagged bed's first step has no gas before it to take forces from.
         const StepReport r = order_ == CouplingOrder::lagged && !samples_.empty()
                                  ? lagged_step(t_end, dt_gas)
@@ -107,6 +111,8 @@ public:
         max_residual_ = std::max(max_residual_, r.mass_residual);
         samples_.push_back({engine_.time(), coupling_.inflow().superficial_velocity(engine_.time()),
                             coupling_.solver().pressure_drop()});
+        // The cell fields of the step's prepare(), from the particles at t_start.
+        averages_.offer(t_start, 0.5 * engine_.time_step(), coupling_);
         return r;
     }
 
@@ -117,6 +123,7 @@ public:
 
     const std::vector<PressureSample>& samples() const { return samples_; }
     const GasCoupling<Dim, Drag>& coupling() const { return coupling_; }
+    const TimeAverages<Dim>& averages() const { return averages_; }
     E& engine() { return engine_; }
     const E& engine() const { return engine_; }
     // Wall time of the gas steps (s); a lagged bed's run beside the particles.
@@ -127,19 +134,23 @@ public:
     }
     double max_mass_residual() const { return max_residual_; }
 
-    // The gas and the pressure record, for a checkpoint between two step()s (the engine's state
-    // is saved apart). The wall time of the gas is not saved: it is this process's.
+    // The gas, the pressure record and the time averages' sums, for a checkpoint between two
+    // step()s (the engine's state is saved apart). The wall time of the gas is not saved: it
+    // is this process's.
     template <class Archive>
     void save(Archive& a) const {
         coupling_.solver().save(a);
         a(samples_, unconverged_, iterations_, max_residual_);
+        averages_.save(a);
     }
-    // Returns false, with the bed unchanged, if the archive's gas is of another grid.
+    // Returns false, with the bed unchanged, if the archive's gas is of another grid; throws
+    // run_error if its averages are not the ones this bed takes.
     template <class Archive>
     bool load(Archive& a) {
         if (!coupling_.solver().load(a))
             return false;
         a(samples_, unconverged_, iterations_, max_residual_);
+        averages_.load(a);
         return true;
     }
     double weight_per_area() const {
@@ -216,6 +227,7 @@ private:
     int step_ratio_;
     CouplingOrder order_;
     GasCoupling<Dim, Drag> coupling_;
+    TimeAverages<Dim> averages_;
     std::vector<PressureSample> samples_;
     double gas_seconds_ = 0.0, max_residual_ = 0.0;
     long unconverged_ = 0, iterations_ = 0;

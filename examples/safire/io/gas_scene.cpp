@@ -28,7 +28,7 @@ GasScene read_gas_scene(const Scene& scene) {
                          "superficial_velocity", "nozzle_count", "nozzle_width", "nozzle_placement",
                          "background_velocity", "step_ratio", "coupling", "start_up_time",
                          "min_voidage", "max_iterations", "tolerance", "pressure_relaxation",
-                         "velocity_relaxation", "pulse", "umf"});
+                         "velocity_relaxation", "pulse", "umf", "averages"});
     // clang-format on
     GasScene g;
     const int dim = scene.dimension;
@@ -117,6 +117,12 @@ GasScene read_gas_scene(const Scene& scene) {
                 << " s (the bed must reach start_velocity before the ramp down)";
             throw scene_error(why.str());
         }
+    }
+    if (const toml::table* a = k.table("averages")) {
+        const TableReader ak(a, "gas.averages", file, {"from", "every"});
+        g.averages.enabled = true;
+        g.averages.from = ak.number("from", std::nullopt, 0.0, inf, false, "s");
+        g.averages.every = static_cast<int>(ak.integer("every", 1, 1, 1'000'000));
     }
     return g;
 }

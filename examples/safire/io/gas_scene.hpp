@@ -24,10 +24,13 @@
 //   velocity = 10.0, period = 0.5, duration = 0.1, width = 3.7e-3
 //   [gas.umf]                    # `safire umf`: u0 held, then decreased linearly to zero
 //   start_velocity = 1.2, hold = 0.5, ramp = 13.0
+//   [gas.averages]               # `safire run`: time averages per cell (time_averages.hpp)
+//   from = 0.5, every = 1        # s of the run; gas steps between samples
 
 #include "../dem/errors.hpp"
 #include "../gas/inflow.hpp"
 #include "../gas/simple_solver.hpp"
+#include "../gas/time_averages.hpp"
 #include "scene.hpp"
 
 #include <array>
@@ -59,6 +62,7 @@ struct GasScene {
     SimpleSettings solver{};
     double umf_start_velocity = 0.0, umf_hold = 0.0, umf_ramp = 0.0;
     bool umf = false;
+    AverageSettings averages{}; // [gas.averages]; off when absent
 
     // The plate's inflow, with the inlet velocity following `inlet` (m/s against time).
     template <int Dim>

@@ -1,8 +1,9 @@
 #pragma once
 // The gas half of a `safire run` or `safire umf` checkpoint: <dir>/gas_checkpoint.state beside
-// the engine's checkpoint.state, of the same step (FluidizedBed::save: the gas fields and the
-// pressure record). The two are committed together (checkpoint_files.hpp); the gas file's step
-// is the engine's step count, so a pair from two different moments is never continued.
+// the engine's checkpoint.state, of the same step (FluidizedBed::save: the gas fields, the
+// pressure record and the time averages' sums). The two are committed together
+// (checkpoint_files.hpp); the gas file's step is the engine's step count, so a pair from two
+// different moments is never continued.
 
 #include "checkpoint_files.hpp"
 #include "state_io.hpp"
@@ -15,8 +16,9 @@
 namespace safire::gas {
 
 namespace detail {
-// Format 02: state_io.hpp's step and checksummed trailer.
-constexpr char gas_state_magic[8] = {'S', 'A', 'F', 'G', 'A', 'S', '0', '2'};
+// Format 03 adds the time averages' sums (gas/time_averages.hpp); 02 added state_io.hpp's step
+// and checksummed trailer.
+constexpr char gas_state_magic[8] = {'S', 'A', 'F', 'G', 'A', 'S', '0', '3'};
 } // namespace detail
 
 // The gas's file of a checkpoint, as a restart looks for it.

@@ -15,12 +15,14 @@ cohesive_add_cli_test(NAME safire_unknown_subcommand_is_an_error EXIT 2
                       COMMAND $<TARGET_FILE:safire> fluidise ${_scenes}/default.toml)
 
 # A restarted run continues bit for bit: `dem`, and `run` and `umf` with their gas beside the
-# particles.
+# particles; `run` with time averages from 0.005 s, every third gas step, whose sums the
+# checkpoint at 0.02 s carries.
 foreach(command dem run umf)
     set(_gas "")
     if(command STREQUAL "run")
         string(CONCAT _gas "-DGAS=[gas]\ncells = [5, 11]\ninlet = \"distributor\"\n"
-                      "superficial_velocity = 1.2\nstep_ratio = 10\ncoupling = \"lagged\"\n")
+                      "superficial_velocity = 1.2\nstep_ratio = 10\ncoupling = \"lagged\"\n"
+                      "[gas.averages]\nfrom = 0.005\nevery = 3\n")
     elseif(command STREQUAL "umf") # umf_test.cmake's experiment, which finds a u_mf
         string(CONCAT _gas "-DGAS=[gas]\ncells = [5, 11]\ninlet = \"distributor\"\n"
                       "superficial_velocity = 1.2\n[gas.umf]\nstart_velocity = 1.2\nhold = 0.1\n"

@@ -3,7 +3,8 @@
 # (umf: to the end of the scene's experiment); run it again to a little past T (umf: stopped
 # there by --duration), and restart that run's checkpoint (written at T) up to the first run's
 # end. The restarted run's last checkpoint must equal the uninterrupted run's byte for byte, and
-# so must its series.csv; for `run` also its gas checkpoint, pressure_drop.csv and last gas map;
+# so must its series.csv; for `run` also its gas checkpoint, pressure_drop.csv, last gas map and
+# time averages (averages.csv, averages.vtk: the GAS table of `run` must ask for them);
 # for `umf` its gas checkpoint, umf.csv and the u_mf it prints.
 #   cmake -DSAFIRE=<safire> -DSCENE=<scene.toml> -DSUBCOMMAND=dem|run|umf [-DGAS=<[gas] table>]
 #         -DWORK=<scratch directory> -P restart_test.cmake
@@ -15,7 +16,8 @@ string(REGEX REPLACE "\n\\[output\\][^[]*" "\n" text "${text}")
 set(compared checkpoint.state series.csv)
 set(stop_half "")
 if(SUBCOMMAND STREQUAL "run")
-    list(APPEND compared gas_checkpoint.state pressure_drop.csv gas_0004.vtk)
+    list(APPEND compared gas_checkpoint.state pressure_drop.csv gas_0004.vtk averages.csv
+         averages.vtk)
 elseif(SUBCOMMAND STREQUAL "umf")
     set(compared umf_checkpoint.state umf_gas_checkpoint.state umf.csv)
     set(stop_half --duration 0.021)
