@@ -109,3 +109,36 @@ TEST_CASE("time averages: sampled from `from` on, every `every`-th gas step") {
     offer(off, coupling, up, 2.0);
     CHECK(off.samples() == 0);
 }
+
+TEST_CASE("time averages: in 3D the granular temperature is a third of <|C|^2>") {
+    // One sphere wholly inside each cell of a 2 x 2 x 3 grid, moving along x at +u, then at
+    // -u, then along y at +u: the mean is (0, u / 3, 0).
+    const double u = 0.4;
+    StaggeredGrid<3> grid({2, 2, 3}, {2 * cell, 2 * cell, 3 * cell}, {0.0, 0.0, 0.0});
+    GasCoupling<3, cohesive::fluidization::ErgunWenYuDrag> c(
+        SimpleSolver<3>(grid, air), Inflow<3>(grid, InflowPlan<3>{}),
+        cohesive::fluidization::ErgunWenYuDrag(
+            cohesive::fluidization::Gas{air.density, air.viscosity}));
+    std::vector<Vec<3>> x;
+    for (std::size_t k = 0; k < grid.cell_count(); ++k) {
+        const auto i = grid.cell_index(k);
+        x.push_back(
+            {grid.cell_center(0, i[0]), grid.cell_center(1, i[1]), grid.cell_center(2, i[2])});
+    }
+    const std::vector<double> r(x.size(), 0.5 * dp);
+    TimeAverages<3> avg({true, 0.0, 1}, grid.cell_count());
+    int step = 0;
+    for (const Vec<3>& v : {Vec<3>{u, 0.0, 0.0}, Vec<3>{-u, 0.0, 0.0}, Vec<3>{0.0, u, 0.0}}) {
+        const std::vector<Vec<3>> vs(x.size(), v);
+        c.update_cells(x, vs, r);
+        avg.offer(1e-3 * step++, 1e-9, c);
+    }
+    // C = v - (0, u/3, 0): |C|^2 = u^2 + u^2/9 twice and (2u/3)^2 once, a mean of 8 u^2 / 9,
+    // and T is a third of it.
+    for (std::size_t k = 0; k < grid.cell_count(); ++k) {
+        CHECK(avg.velocity(0, k) == Approx(0.0).margin(1e-16));
+        CHECK(avg.velocity(1, k) == Approx(u / 3.0).epsilon(1e-14));
+        CHECK(avg.velocity(2, k) == 0.0);
+        CHECK(avg.granular_temperature(k) == Approx(8.0 * u * u / 27.0).epsilon(1e-13));
+    }
+}
