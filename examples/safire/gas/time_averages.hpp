@@ -10,7 +10,7 @@
 //   mean velocity         u = sum_b W_b u_b / sum_b W_b,
 //   granular temperature  T = sum_b sum_l w_l |v_l - u|^2 / (Dim sum_b W_b),
 // the kinetic-theory T = <|C|^2> / 3 of the peculiar velocity C = v - u (Gidaspow 1994,
-// Multiphase Flow and Fluidization, 9.1) taken about the time-averaged u, per velocity
+// Multiphase Flow and Fluidization) taken about the time-averaged u, per velocity
 // component: / 2 in a 2D bed, whose particles move in the plane. It holds the spread within each
 // sample and the sample means' own fluctuation about u. The sums are kept as a running weighted
 // mean and sum of squared deviations, each sample merged in as a group (West 1979, CACM 22:532;
@@ -73,7 +73,6 @@ public:
         }
     }
 
-    const AverageSettings& settings() const { return settings_; }
     std::int64_t samples() const { return samples_; }
     // Per cell; the velocity and temperature are 0 where no sample held a particle.
     double voidage(std::size_t k) const { return voidage_sum_[k] / static_cast<double>(samples_); }
