@@ -1,5 +1,5 @@
 #pragma once
-// Fixed particles for the gas coupling's tests (coupling_test.cpp, time_averages_test.cpp):
+// Fixed particles for the gas coupling's tests (coupling.cpp, time_averages.cpp):
 // spheres of the thesis' 1 mm on a lattice in a 2D grid of 3.6 mm cells, and the coupling of
 // that grid with Ergun/Wen-Yu drag.
 

@@ -58,7 +58,7 @@ struct SimpleSettings {
     double velocity_relaxation = 0.8;
     // Gauss-Seidel sweeps on the momentum equations per SIMPLE iteration. In a dense bed one
     // would do (drag makes them diagonal), but a jet into gas without particles needs more to
-    // converge (tests/safire_gas/pulse_test.cpp fails with one).
+    // converge (tests/safire_gas/pulse.cpp fails with one).
     int momentum_sweeps = 4;
     double linear_tolerance = 1e-6; // relative residual of a CG pressure-correction solve
 };

@@ -32,7 +32,7 @@
 // 85 deg, whose fold would be a barrel); sphere-wall bridges from contact (the waist in the
 // liquid or beyond the sphere's contact line) to a fold with a neck, the wall met before or past
 // the profile's steepest point (wall_member): every V^ for theta <= 70 deg (bench_bridge_domain;
-// tested to 60 deg: tests/bridge/liquid_models/wall_waist_test.cpp), some large V^ refused from
+// tested to 60 deg: tests/bridge/liquid_models/wall_waist.cpp), some large V^ refused from
 // 72.5 deg; unequal spheres (unequal_member): necks, every V^ in [1e-5, 0.03] for theta <= 60
 // deg and R2 / R1 in [1, 6] (a scan by 5 deg and half decades), V^ = 0.1 to 52.5 deg (from 55
 // deg refused near contact); every geometry: V^ >= 1e-11. Outside,

@@ -4,7 +4,7 @@
 //   W = integral_0^{h_c} F dh,  W^ = W / (pi R^2 gamma) = integral_0^{h_c^} F^ dh^.
 // It is the kinetic energy of relative motion a bridged pair loses before it escapes (the
 // contact law reports the same as dissipated when its bridge ruptures: tests/bridge/liquid/
-// energy_test.cpp), so a collision that rebounds with less stays bridged: the capture criterion
+// energy.cpp), so a collision that rebounds with less stays bridged: the capture criterion
 // of wet agglomeration. Two bridges of equal contact force can differ in it through their
 // rupture gaps (a larger contact angle weakens the force but stretches the bridge further).
 
