@@ -1,14 +1,11 @@
 #pragma once
-// The liquid-bridge force models and the inputs their cost is measured on, shared by
-// bench_bridge_models (Google Benchmark) and bench_bridge_report (docs/bridge-models.md).
+// The liquid-bridge force models (examples/common/liquid_models.hpp) and the inputs their cost is
+// measured on, shared by bench_bridge_models (Google Benchmark) and bench_bridge_report
+// (docs/bridge-models.md).
 
-#include <cohesive/bridge/liquid/laplace_young_model.hpp>
-#include <cohesive/bridge/liquid/mikami_regression.hpp>
-#include <cohesive/bridge/liquid/rabinovich.hpp>
-#include <cohesive/bridge/liquid/tabulated_exact.hpp>
-#include <cohesive/bridge/liquid/toroidal.hpp>
-#include <cohesive/bridge/liquid/willett.hpp>
-#include <cohesive/bridge/liquid/willett_full.hpp>
+#include "liquid_models.hpp"
+
+#include <cohesive/bridge/liquid/lian_rupture.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -54,24 +51,16 @@ void register_force_benchmark(const std::string& name, const M& model, BridgeGeo
 
 // Every model on both geometries (the exact solver on a few inputs: it takes milliseconds).
 inline void register_all() {
-    using cohesive::Extrapolation;
-    const auto allow = Extrapolation::allow;
     for (const auto g : {BridgeGeometry::sphere_sphere, BridgeGeometry::sphere_wall}) {
         const double max_deg = g == BridgeGeometry::sphere_sphere ? 50.0 : 30.0;
         const auto in = standard_inputs(max_deg);
-        register_force_benchmark("mikami", cohesive::MikamiRegression(allow), g, in);
-        register_force_benchmark(
-            "mikami-corrected",
-            cohesive::MikamiRegression(allow, cohesive::MikamiCoefficients::corrected()), g, in);
-        register_force_benchmark("willett", cohesive::Willett(allow), g, in);
-        register_force_benchmark("willett-full", cohesive::WillettFull(allow), g, in);
-        register_force_benchmark("rabinovich", cohesive::Rabinovich(allow), g, in);
-        register_force_benchmark("toroidal", cohesive::Toroidal(allow), g, in);
-        register_force_benchmark("table", cohesive::TabulatedExact(allow), g, in);
         std::vector<Input> few;
         for (std::size_t i = 0; i < in.size(); i += in.size() / 6)
             few.push_back(in[i]);
-        register_force_benchmark("exact", cohesive::LaplaceYoungModel(), g, few);
+        cohesive_examples::for_each_liquid_model([&](const auto& m) {
+            register_force_benchmark(m.name, m.make(cohesive::Extrapolation::allow), g,
+                                     m.uses & cohesive_examples::reference ? few : in);
+        });
     }
 }
 

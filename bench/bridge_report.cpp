@@ -142,28 +142,20 @@ int main(int argc, char** argv) {
     const auto allow = Extrapolation::allow;
     const cohesive::MikamiRegression mikami(allow);
     const cohesive::MikamiRegression corrected(allow, cohesive::MikamiCoefficients::corrected());
-    const cohesive::Willett willett(allow);
-    const cohesive::WillettFull willett_full(allow);
-    const cohesive::Rabinovich rabinovich(allow);
-    const cohesive::Toroidal toroidal(allow);
     const cohesive::TabulatedExact table(allow);
-    const auto wrap = [](const auto& m, std::string name, std::string source) {
-        return Model{name, source,
-                     [&m](BridgeGeometry g, double v, double t, double h) {
-                         return m.force_hat(g, v, t, h);
-                     },
-                     [&m](BridgeGeometry g, double v, double t) {
-                         return m.rupture_gap_hat(g, v, t);
-                     }};
-    };
-    const std::vector<Model> models{
-        wrap(mikami, "mikami", "Mikami 1998, Eqs. 2.8-2.12, as printed"),
-        wrap(corrected, "mikami-corrected", "Eqs. 2.8-2.12 with two coefficients corrected"),
-        wrap(willett, "willett", "Willett et al. 2000, simple form, own rupture gap"),
-        wrap(willett_full, "willett-full", "Willett et al. 2000, full form, own rupture gap"),
-        wrap(rabinovich, "rabinovich", "Rabinovich et al. 2005, Lian 1993 rupture gap"),
-        wrap(toroidal, "toroidal", "Fisher 1926, gorge force, Lian 1993 rupture gap"),
-        wrap(table, "table", "exact solver tabulated (tabulated_exact.hpp)")};
+    // The exact solver is the reference, not a row.
+    std::vector<Model> models;
+    cohesive_examples::for_each_liquid_model([&](const auto& entry) {
+        if (entry.uses & cohesive_examples::reference)
+            return;
+        models.push_back({entry.name, entry.source,
+                          [m = entry.make(allow)](BridgeGeometry g, double v, double t, double h) {
+                              return m.force_hat(g, v, t, h);
+                          },
+                          [m = entry.make(allow)](BridgeGeometry g, double v, double t) {
+                              return m.rupture_gap_hat(g, v, t);
+                          }});
+    });
 
     // 1. The exact bridges, and the solver's own accuracy (fine quadrature, volume residual).
     std::map<BridgeGeometry, std::vector<Case>> grid;

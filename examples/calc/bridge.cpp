@@ -4,21 +4,19 @@
 // contact to rupture, W^ = W / (pi R^2 gamma) (rupture_work.hpp).
 
 #include "command.hpp"
+#include "liquid_models.hpp"
 
 #include <cohesive/bridge/liquid/laplace_young.hpp>
-#include <cohesive/bridge/liquid/mikami_regression.hpp>
-#include <cohesive/bridge/liquid/rabinovich.hpp>
 #include <cohesive/bridge/liquid/rupture_work.hpp>
-#include <cohesive/bridge/liquid/tabulated_exact.hpp>
-#include <cohesive/bridge/liquid/toroidal.hpp>
-#include <cohesive/bridge/liquid/willett.hpp>
-#include <cohesive/bridge/liquid/willett_full.hpp>
 
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -31,48 +29,46 @@ struct Bridge {
     double rupture_gap_hat;
 };
 
+// Throws invalid_parameter where the model may not be used at (V^, theta) in geometry g.
 template <class M>
-Bridge closed_form(const M& m, BridgeGeometry g, double v, double theta) {
-    return {[=](double h) { return m.force_hat(g, v, theta, h); },
-            [](double) { return std::numeric_limits<double>::quiet_NaN(); },
+void check_use(const M& m, BridgeGeometry g, double v, double theta) {
+    if constexpr (GeometryCheckedForceModel<M>)
+        m.check(g, v, theta);
+    else if constexpr (requires { M::validity(g); })
+        check_in_range(M::validity(g), v, theta, m.extrapolation(), m.name());
+    else
+        check_in_range(m, v, theta);
+}
+
+// The model's bridge at (g, V^, theta), refused where the model may not be used.
+template <class M>
+Bridge bridge_of(const M& m, BridgeGeometry g, double v, double theta) {
+    check_use(m, g, v, theta);
+    std::function<double(double)> filling_angle = [](double) {
+        return std::numeric_limits<double>::quiet_NaN();
+    };
+    if constexpr (requires { m.filling_angle(g, v, theta, 0.0); })
+        filling_angle = [=](double h) {
+            return m.filling_angle(g, v, theta, h);
+        };
+    return {[=](double h) { return m.force_hat(g, v, theta, h); }, filling_angle,
             m.rupture_gap_hat(g, v, theta)};
 }
 
-Bridge make_bridge(const std::string& model, BridgeGeometry g, double v, double theta,
-                   Extrapolation e) {
-    if (model == "exact") {
-        const LaplaceYoungSolver s(g, v, theta);
-        return {[s](double h) { return s.at_gap(h).force_hat; },
-                [s](double h) { return s.at_gap(h).filling_angle; }, s.rupture_gap_hat()};
-    }
-    if (model == "table") {
-        const TabulatedExact t(g, v, theta, e);
-        return {[=](double h) { return t.force_hat(g, v, theta, h); },
-                [=](double h) { return t.filling_angle(g, v, theta, h); },
-                t.rupture_gap_hat(g, v, theta)};
-    }
-    if (model == "mikami")
-        return closed_form(MikamiRegression(g, v, theta, e), g, v, theta);
-    if (model == "mikami-corrected")
-        return closed_form(MikamiRegression(g, v, theta, e, MikamiCoefficients::corrected()), g, v,
-                           theta);
-    if (model == "willett")
-        return closed_form(Willett(v, theta, e), g, v, theta);
-    if (model == "willett-full")
-        return closed_form(WillettFull(v, theta, e), g, v, theta);
-    if (model == "rabinovich")
-        return closed_form(Rabinovich(v, theta, e), g, v, theta);
-    return closed_form(Toroidal(v, theta, e), g, v, theta);
+// The exact model solves at every call: here the bridge is solved once.
+Bridge bridge_of(const LaplaceYoungModel&, BridgeGeometry g, double v, double theta) {
+    const LaplaceYoungSolver s(g, v, theta);
+    return {[s](double h) { return s.at_gap(h).force_hat; },
+            [s](double h) { return s.at_gap(h).filling_angle; }, s.rupture_gap_hat()};
 }
 
 std::string run_bridge(const std::vector<std::string>& args) {
     const cohesive_examples::Options opt(
         args, {"model", "geometry", "volume-hat", "angle", "gap-hat", "curve"},
         {"json", "allow-extrapolation"});
-    const std::string model = opt.choice("model",
-                                         {"exact", "table", "mikami", "mikami-corrected", "willett",
-                                          "willett-full", "rabinovich", "toroidal"},
-                                         "exact");
+    const std::vector<std::string> models = cohesive_examples::liquid_model_names();
+    const std::string model =
+        opt.choice("model", std::set<std::string>(models.begin(), models.end()), "exact");
     const BridgeGeometry g =
         opt.choice("geometry", {"sphere-sphere", "sphere-wall"}, "sphere-sphere") == "sphere-wall"
             ? BridgeGeometry::sphere_wall
@@ -81,7 +77,8 @@ std::string run_bridge(const std::vector<std::string>& args) {
     const double theta = opt.number("angle", 0.0) * std::numbers::pi / 180.0;
     const Extrapolation e =
         opt.flag("allow-extrapolation") ? Extrapolation::allow : Extrapolation::forbid;
-    const Bridge b = make_bridge(model, g, v, theta, e);
+    const Bridge b = cohesive_examples::with_liquid_model(
+        model, [&](const auto& m) { return bridge_of(m.make(e), g, v, theta); });
 
     if (opt.has("curve")) {
         if (opt.has("gap-hat"))

@@ -1,4 +1,4 @@
-// make_kernel: picks the factory of spec's model family.
+// make_kernel: picks the factory of spec's model (kernel_impl.hpp).
 
 #include "kernel_impl.hpp"
 
@@ -14,16 +14,10 @@ std::unique_ptr<Kernel> make_kernel(const LawSpec& s) {
         throw std::invalid_argument("a law takes a liquid or a solid bridge, not both");
     if (!s.wet)
         return make_dry_kernel(s);
-    if (s.model == TabulatedExact::name() || s.model == "mikami")
-        return make_table_kernel(s);
-    if (s.model == Willett::name() || s.model == WillettFull::name() ||
-        s.model == Rabinovich::name() || s.model == Toroidal::name())
-        return make_closed_form_kernel(s);
-    if (s.model == LaplaceYoungModel::name())
-        return make_exact_kernel(s);
-    throw std::invalid_argument("unknown liquid bridge model '" + s.model +
-                                "' (exact, table, mikami, willett, willett-full, rabinovich, "
-                                "toroidal)");
+    for (const auto make : {make_liquid_kernel_a, make_liquid_kernel_b, make_liquid_kernel_c})
+        if (auto kernel = make(s))
+            return kernel;
+    throw cohesive_examples::unknown_liquid_model(s.model);
 }
 
 } // namespace cohesive::lammps

@@ -1,7 +1,8 @@
 #pragma once
 // KernelOf<Law>: the loops of kernel.hpp for one ContactLaw, compiled for it. Included by the
-// kernel_*.cpp files, one law family each.
+// kernel_*.cpp files: the dry laws, and the liquid models in three shares.
 
+#include "../common/liquid_models.hpp"
 #include "kernel.hpp"
 
 #include <cohesive/cohesive.hpp>
@@ -313,10 +314,24 @@ std::unique_ptr<Kernel> make_kernel_with(const LawSpec& s, Model model) {
     return make_law(s, LiquidBridge<Model>{std::move(model), liquid_parameters(s)});
 }
 
-// One factory per model family, each in its own translation unit.
+// The kernel of spec's liquid model if it is in share File of the registry's models
+// (examples/common/liquid_models.hpp), else null. kernel_liquid_<a, b, c>.cpp compile one share
+// each, side by side in a parallel build.
+inline constexpr std::size_t liquid_kernel_files = 3;
+template <std::size_t File>
+std::unique_ptr<Kernel> make_liquid_kernel(const LawSpec& s) {
+    std::unique_ptr<Kernel> kernel;
+    cohesive_examples::for_each_liquid_model_in_share<File, liquid_kernel_files>(
+        [&](const auto& m) {
+            if (s.model == m.name)
+                kernel = make_kernel_with(s, m.make(Extrapolation::forbid));
+        });
+    return kernel;
+}
+
 std::unique_ptr<Kernel> make_dry_kernel(const LawSpec& s); // no bridge, or a solid one alone
-std::unique_ptr<Kernel> make_table_kernel(const LawSpec& s);
-std::unique_ptr<Kernel> make_closed_form_kernel(const LawSpec& s);
-std::unique_ptr<Kernel> make_exact_kernel(const LawSpec& s);
+std::unique_ptr<Kernel> make_liquid_kernel_a(const LawSpec& s);
+std::unique_ptr<Kernel> make_liquid_kernel_b(const LawSpec& s);
+std::unique_ptr<Kernel> make_liquid_kernel_c(const LawSpec& s);
 
 } // namespace cohesive::lammps

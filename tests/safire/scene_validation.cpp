@@ -154,7 +154,7 @@ const std::string hot = good + "[contact.sintering]\ntemperature = 1273.0\n";
 TEST_CASE("a wet scene's defaults: the exact table, theta = 0, water, n_k = 6 in 2D, wet walls") {
     const safire::Scene s = with(wet);
     CHECK(s.bridge == safire::BridgeKind::liquid);
-    CHECK(s.liquid.model == safire::LiquidModel::table);
+    CHECK(s.liquid.model == "table");
     CHECK(s.liquid.volume_hat == 1e-2);
     CHECK(s.liquid.contact_angle == 0.0);
     CHECK(s.liquid.surface_tension == 72.75e-3);
@@ -169,7 +169,7 @@ TEST_CASE("a wet scene's defaults: the exact table, theta = 0, water, n_k = 6 in
         wet +
         "contact_angle = 40.0\nmodel = \"mikami-corrected\"\nwalls = \"dry\"\nhalf_bridges = 4\n");
     CHECK(s40.liquid.contact_angle == Approx(40.0 * M_PI / 180.0));
-    CHECK(s40.liquid.model == safire::LiquidModel::mikami_corrected);
+    CHECK(s40.liquid.model == "mikami-corrected");
     CHECK_FALSE(s40.liquid.wet_walls);
     CHECK(s40.liquid.half_bridges == 4);
     std::set<std::string> names;
@@ -180,7 +180,13 @@ TEST_CASE("a wet scene's defaults: the exact table, theta = 0, water, n_k = 6 in
         names.insert(
             std::visit([](const auto& e) { return std::string(safire::law_name_of(e)); }, engine));
     }
-    CHECK(names.size() == 5); // one engine per force model
+    // One engine per force model type, under the names existing state files record.
+    CHECK(names == std::set<std::string>{"wet-linear-table", "wet-linear-mikami",
+                                         "wet-linear-willett", "wet-linear-rabinovich",
+                                         "wet-linear-toroidal"});
+    CHECK(safire::law_name<safire::DryLinearLaw>() == "dry-linear");
+    CHECK(safire::law_name<safire::DryHertzLaw>() == "dry-hertz");
+    CHECK(safire::law_name<safire::SolidLaw>() == "solid-linear-iron");
     // The thesis' regression as printed breaks the physical bound on a wall everywhere
     // (cohesive::MikamiRegression::check): refused, pointing to the corrected set.
     CHECK_THROWS_WITH(safire::make_engine(with(wet + "model = \"mikami\"\n")),

@@ -3,9 +3,15 @@
 
 #include "scene_keys.hpp"
 
+#include "dem/errors.hpp"
+#include "io/scene.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 namespace {
 
@@ -51,4 +57,39 @@ TEST_CASE("every key docs/scenes.md documents is one the parser accepts") {
             INFO("documented, but the parser rejects it: " << shown(table, key));
             CHECK((keys.count(table) && keys.at(table).count(key)));
         }
+}
+
+TEST_CASE("docs/scenes.md lists the liquid models the parser accepts, in its order") {
+    // The parser's list, from its error for an unknown model in the default scene.
+    std::ifstream in(source / "examples/safire/scenes/default.toml");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string model = "model = \"table\"";
+    std::string scene = text.str();
+    REQUIRE(scene.find(model) != std::string::npos);
+    scene.replace(scene.find(model), model.size(), "model = \"zz\"");
+    std::string error;
+    try {
+        safire::parse_scene(scene);
+    } catch (const safire::scene_error& e) {
+        error = e.what();
+    }
+    const std::string head = "(allowed: one of ";
+    REQUIRE(error.find(head) != std::string::npos);
+    const auto from = error.find(head) + head.size();
+    const std::string parsed = error.substr(from, error.rfind(')') - from);
+    // The documented list: the row of `model` in docs/scenes.md, its fourth column unquoted.
+    std::ifstream doc(source / "docs/scenes.md");
+    std::string row;
+    while (std::getline(doc, row) && row.rfind("| `model` |", 0) != 0) {
+    }
+    std::istringstream cells(row);
+    std::string cell;
+    for (int k = 0; k < 5; ++k)
+        std::getline(cells, cell, '|');
+    std::string documented;
+    for (const char c : cell)
+        if (c != '`')
+            documented += c;
+    CHECK(" " + parsed + " " == documented);
 }

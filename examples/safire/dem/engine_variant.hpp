@@ -19,6 +19,7 @@
 #include "laws.hpp"
 
 #include <filesystem>
+#include <string>
 #include <utility>
 #include <variant>
 
@@ -74,8 +75,8 @@ decltype(auto) with_engine(const Scene& s, F&& f) {
 }
 
 template <class E>
-const char* law_name_of(const E&) {
-    return law_name<typename E::law_type>;
+std::string law_name_of(const E&) {
+    return law_name<typename E::law_type>();
 }
 
 // Turns the scene's bridges on for a bed settled without them: a bed settles dry and cold

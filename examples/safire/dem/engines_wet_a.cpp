@@ -1,5 +1,5 @@
-// The engines of the wet laws with the exact table and Mikami's regressions, 2D and 3D, compiled
-// once (engine_instances.hpp).
+// The engines of the wet laws in the even slots (the table's, Willett's and the toroidal
+// force's), 2D and 3D, compiled once (engine_instances.hpp).
 
 #include "engine_instances.hpp"
 

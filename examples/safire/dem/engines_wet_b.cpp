@@ -1,5 +1,5 @@
-// The engines of the wet laws with Willett's, Rabinovich's and the toroidal forces, 2D and 3D,
-// compiled once (engine_instances.hpp).
+// The engines of the wet laws in the odd slots (Mikami's regressions and Rabinovich's force),
+// 2D and 3D, compiled once (engine_instances.hpp).
 
 #include "engine_instances.hpp"
 

@@ -2,10 +2,13 @@
 // The contact laws safire supports, built from a scene. The choice is made once: every engine
 // is an instantiation for one law, so the inner loops are static (engine_variant.hpp).
 
+#include "../../common/liquid_models.hpp"
 #include "../io/scene.hpp"
+#include "bridge_parts.hpp"
 
 #include <cohesive/cohesive.hpp>
 
+#include <string>
 #include <variant>
 
 namespace safire {
@@ -32,31 +35,53 @@ struct LawPair {
     Law wall;
 };
 
-// The name a state file records, so a bed is not read into an engine of another law.
+// A part's word in a law's name: the scene's, the model's registry name for a liquid bridge,
+// and "iron" for safire's sintered necks, which are iron's.
+template <class Part>
+inline constexpr const char* part_name = nullptr;
+template <>
+inline constexpr const char* part_name<cohesive::LinearSpringDashpot> = "linear";
+template <>
+inline constexpr const char* part_name<cohesive::HertzMindlin> = "hertz";
+template <class Model>
+inline constexpr const char*
+    part_name<cohesive::LiquidBridge<Model>> = cohesive_examples::liquid_model_name<Model>();
+template <>
+inline constexpr const char* part_name<cohesive::SolidBridge<cohesive::SurfaceDiffusion>> = "iron";
+
+// The name a state file records, so a bed is not read into an engine of another law: the
+// bridge kind, the normal part and the bridge ("dry-hertz", "wet-linear-table").
 template <class Law>
-inline constexpr const char* law_name = nullptr;
-template <>
-inline constexpr const char* law_name<DryLinearLaw> = "dry-linear";
-template <>
-inline constexpr const char* law_name<DryHertzLaw> = "dry-hertz";
+struct LawName;
+template <class Normal, class... Bridge>
+struct LawName<cohesive::ContactLaw<Normal, cohesive::Coulomb, Bridge...>> {
+    static std::string get() {
+        using Parts = BridgeParts<cohesive::ContactLaw<Normal, cohesive::Coulomb, Bridge...>>;
+        std::string name = Parts::liquid ? "wet" : Parts::solid ? "solid" : "dry";
+        name = name + "-" + part_name<Normal>;
+        ((name = name + "-" + part_name<Bridge>), ...);
+        return name;
+    }
+};
+template <class Law>
+std::string law_name() {
+    return LawName<Law>::get();
+}
 
-template <>
-inline constexpr const char* law_name<WetLaw<cohesive::TabulatedExact>> = "wet-linear-table";
-template <>
-inline constexpr const char* law_name<WetLaw<cohesive::MikamiRegression>> = "wet-linear-mikami";
-template <>
-inline constexpr const char* law_name<WetLaw<cohesive::Willett>> = "wet-linear-willett";
-template <>
-inline constexpr const char* law_name<WetLaw<cohesive::Rabinovich>> = "wet-linear-rabinovich";
-template <>
-inline constexpr const char* law_name<WetLaw<cohesive::Toroidal>> = "wet-linear-toroidal";
-template <>
-inline constexpr const char* law_name<SolidLaw> = "solid-linear-iron";
+namespace detail {
+template <class Models>
+struct AnyLawsOf;
+template <class... Models>
+struct AnyLawsOf<cohesive_examples::TypeList<Models...>> {
+    using type = std::variant<LawPair<DryLinearLaw>, LawPair<DryHertzLaw>,
+                              LawPair<WetLaw<Models>>..., LawPair<SolidLaw>>;
+};
+} // namespace detail
 
-using AnyLaws = std::variant<
-    LawPair<DryLinearLaw>, LawPair<DryHertzLaw>, LawPair<WetLaw<cohesive::TabulatedExact>>,
-    LawPair<WetLaw<cohesive::MikamiRegression>>, LawPair<WetLaw<cohesive::Willett>>,
-    LawPair<WetLaw<cohesive::Rabinovich>>, LawPair<WetLaw<cohesive::Toroidal>>, LawPair<SolidLaw>>;
+// Every law safire has engines for: the dry ones, a wet one per model type of the registry's
+// engine entries, the sintering one.
+using AnyLaws =
+    detail::AnyLawsOf<cohesive_examples::liquid_model_types<cohesive_examples::engine>>::type;
 
 namespace detail {
 // The particle and wall laws of a wet scene with the force model `model`.
@@ -107,24 +132,11 @@ inline AnyLaws make_laws(const Scene& s) {
     const LinearSpringDashpot spring{s.stiffness, s.restitution, s.tangential_stiffness};
     if (s.bridge == BridgeKind::solid)
         return detail::solid_laws(spring, friction, s);
-    if (s.bridge == BridgeKind::liquid) {
-        switch (s.liquid.model) {
-        case LiquidModel::table:
-            return detail::wet_laws(spring, friction, TabulatedExact{}, s);
-        case LiquidModel::mikami:
-            return detail::wet_laws(spring, friction, MikamiRegression{}, s);
-        case LiquidModel::mikami_corrected:
-            return detail::wet_laws(
-                spring, friction,
-                MikamiRegression{Extrapolation::forbid, MikamiCoefficients::corrected()}, s);
-        case LiquidModel::willett:
-            return detail::wet_laws(spring, friction, Willett{}, s);
-        case LiquidModel::rabinovich:
-            return detail::wet_laws(spring, friction, Rabinovich{}, s);
-        case LiquidModel::toroidal:
-            return detail::wet_laws(spring, friction, Toroidal{}, s);
-        }
-    }
+    if (s.bridge == BridgeKind::liquid)
+        return cohesive_examples::with_liquid_model<cohesive_examples::engine>(
+            s.liquid.model, [&](const auto& m) -> AnyLaws {
+                return detail::wet_laws(spring, friction, m.make(Extrapolation::forbid), s);
+            });
     DryLinearLaw law{spring, friction};
     law.set_overlap_guard(s.overlap_guard);
     return LawPair<DryLinearLaw>{law, law};

@@ -2,6 +2,7 @@
 
 #include "scene.hpp"
 
+#include "../../common/liquid_models.hpp"
 #include "../dem/laws.hpp"
 #include "scene_table.hpp"
 
@@ -9,7 +10,6 @@
 #include <cohesive/bridge/solid/neck_force.hpp>
 #include <cohesive/core/material.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -54,11 +54,8 @@ void read_bridges(const TableReader& contact, const std::filesystem::path& file,
         TableReader t(
             liquid, "contact.liquid", file,
             {"model", "volume_hat", "contact_angle", "surface_tension", "half_bridges", "walls"});
-        const std::vector<std::string> names{"table",   "mikami",     "mikami-corrected",
-                                             "willett", "rabinovich", "toroidal"};
-        const std::string model = t.choice("model", "table", names);
-        s.liquid.model =
-            static_cast<LiquidModel>(std::find(names.begin(), names.end(), model) - names.begin());
+        s.liquid.model = t.choice(
+            "model", "table", cohesive_examples::liquid_model_names<cohesive_examples::engine>());
         s.liquid.volume_hat = t.number("volume_hat", std::nullopt, 0.0, 1.0, true, "(V / r^3)");
         s.liquid.contact_angle =
             t.number("contact_angle", 0.0, 0.0, 90.0, false, "deg") * std::numbers::pi / 180.0;

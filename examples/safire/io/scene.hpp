@@ -22,17 +22,16 @@ enum class LawKind { linear, hertz };
 // sintered neck (3.5).
 enum class BridgeKind { none, liquid, solid };
 
-// The force model of a liquid bridge ([contact.liquid] model = ...).
-enum class LiquidModel { table, mikami, mikami_corrected, willett, rabinovich, toroidal };
-
 // [contact.liquid]: pendular bridges from particle films (Mikami 1998, 3.4.1).
 struct LiquidSettings {
-    LiquidModel model = LiquidModel::table; // the exact Laplace-Young table by default
-    double volume_hat = 0.0;                // V^ = V / r^3 of a bridge of two full drops
-    double contact_angle = 0.0;             // theta (rad); read in degrees
-    double surface_tension = 72.75e-3;      // gamma (N/m): water at 20 C (Mikami 1998, 2.2)
-    int half_bridges = 0;                   // n_k drops per film: 6 in 2D, 12 in 3D by default
-    bool wet_walls = true;                  // a wall gives a drop of its own (3.4.1, item 7)
+    // The force model: a name of examples/common/liquid_models.hpp with an engine; the exact
+    // Laplace-Young table by default.
+    std::string model = "table";
+    double volume_hat = 0.0;           // V^ = V / r^3 of a bridge of two full drops
+    double contact_angle = 0.0;        // theta (rad); read in degrees
+    double surface_tension = 72.75e-3; // gamma (N/m): water at 20 C (Mikami 1998, 2.2)
+    int half_bridges = 0;              // n_k drops per film: 6 in 2D, 12 in 3D by default
+    bool wet_walls = true;             // a wall gives a drop of its own (3.4.1, item 7)
 };
 
 // [contact.sintering]: iron necks growing at contacts (Mikami 1998, 3.5.1, Table 3.8).

@@ -1,0 +1,11 @@
+// Liquid bridges: share 2 of the registry's models (kernel_impl.hpp, liquid_kernel_files).
+
+#include "kernel_impl.hpp"
+
+namespace cohesive::lammps {
+
+std::unique_ptr<Kernel> make_liquid_kernel_c(const LawSpec& s) {
+    return make_liquid_kernel<2>(s);
+}
+
+} // namespace cohesive::lammps
