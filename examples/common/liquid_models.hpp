@@ -37,56 +37,41 @@ enum LiquidModelUse : unsigned {
 template <class Model>
 struct LiquidModel {
     using type = Model;
+    // Model(e), or Model{} for a model without an extrapolation policy (the exact solver's).
+    static Model from_policy(cohesive::Extrapolation e) {
+        if constexpr (std::is_constructible_v<Model, cohesive::Extrapolation>)
+            return Model(e);
+        else
+            return Model{};
+    }
+
     const char* name;
     const char* source;
-    unsigned uses; // LiquidModelUse flags
-    Model (*make)(cohesive::Extrapolation);
+    unsigned uses = any_use; // LiquidModelUse flags
+    Model (*make)(cohesive::Extrapolation) = from_policy;
 };
+
+namespace liquid_model_table {
+using namespace cohesive;
 
 // Entries sharing a type (mikami, mikami-corrected) share one engine, named after the first
 // of them in state files: reordering those renames a law and orphans its checkpoints.
 inline constexpr std::tuple liquid_models{
-    LiquidModel<cohesive::LaplaceYoungModel>{"exact", "the Laplace-Young solver, solved per call",
-                                             reference,
-                                             [](cohesive::Extrapolation) {
-                                                 return cohesive::LaplaceYoungModel{};
-                                             }},
-    LiquidModel<cohesive::TabulatedExact>{"table", "exact solver tabulated (tabulated_exact.hpp)",
-                                          engine,
-                                          [](cohesive::Extrapolation e) {
-                                              return cohesive::TabulatedExact(e);
-                                          }},
-    LiquidModel<cohesive::MikamiRegression>{"mikami", "Mikami 1998, Eqs. 2.8-2.12, as printed",
-                                            engine,
-                                            [](cohesive::Extrapolation e) {
-                                                return cohesive::MikamiRegression(e);
-                                            }},
-    LiquidModel<cohesive::MikamiRegression>{
-        "mikami-corrected", "Eqs. 2.8-2.12 with two coefficients corrected", engine,
-        [](cohesive::Extrapolation e) {
-            return cohesive::MikamiRegression(e, cohesive::MikamiCoefficients::corrected());
-        }},
-    LiquidModel<cohesive::Willett>{"willett", "Willett et al. 2000, simple form, own rupture gap",
-                                   engine,
-                                   [](cohesive::Extrapolation e) {
-                                       return cohesive::Willett(e);
-                                   }},
-    LiquidModel<cohesive::WillettFull>{"willett-full",
-                                       "Willett et al. 2000, full form, own rupture gap", any_use,
-                                       [](cohesive::Extrapolation e) {
-                                           return cohesive::WillettFull(e);
-                                       }},
-    LiquidModel<cohesive::Rabinovich>{"rabinovich", "Rabinovich et al. 2005, Lian 1993 rupture gap",
-                                      engine,
-                                      [](cohesive::Extrapolation e) {
-                                          return cohesive::Rabinovich(e);
-                                      }},
-    LiquidModel<cohesive::Toroidal>{"toroidal", "Fisher 1926, gorge force, Lian 1993 rupture gap",
-                                    engine,
-                                    [](cohesive::Extrapolation e) {
-                                        return cohesive::Toroidal(e);
-                                    }},
+    LiquidModel<LaplaceYoungModel>{"exact", "the Laplace-Young solver, solved per call", reference},
+    LiquidModel<TabulatedExact>{"table", "exact solver tabulated (tabulated_exact.hpp)", engine},
+    LiquidModel<MikamiRegression>{"mikami", "Mikami 1998, Eqs. 2.8-2.12, as printed", engine},
+    LiquidModel<MikamiRegression>{"mikami-corrected",
+                                  "Eqs. 2.8-2.12 with two coefficients corrected", engine,
+                                  [](Extrapolation e) {
+                                      return MikamiRegression(e, MikamiCoefficients::corrected());
+                                  }},
+    LiquidModel<Willett>{"willett", "Willett et al. 2000, simple form, own rupture gap", engine},
+    LiquidModel<WillettFull>{"willett-full", "Willett et al. 2000, full form, own rupture gap"},
+    LiquidModel<Rabinovich>{"rabinovich", "Rabinovich et al. 2005, Lian 1993 rupture gap", engine},
+    LiquidModel<Toroidal>{"toroidal", "Fisher 1926, gorge force, Lian 1993 rupture gap", engine},
 };
+} // namespace liquid_model_table
+using liquid_model_table::liquid_models;
 
 inline constexpr std::size_t liquid_model_count =
     std::tuple_size_v<std::remove_cvref_t<decltype(liquid_models)>>;
