@@ -34,7 +34,7 @@ void seeds(char selector, const std::string& name, const std::filesystem::path& 
     engine.add_particle(Vec{3.05e-3, 1e-3}, Vec{-0.1, 0.0}, 0.5e-3, 2650.0);
     engine.add_particle(Vec{5e-3, 5e-3}, Vec{0.0, -0.2}, 0.5e-3, 2650.0);
     if constexpr (Engine::liquid)
-        engine.wet(1e-2, 6);
+        engine.wet(6);
     write_seed(engine, selector, dir / (name + "_unstepped"));
     for (int k = 0; k < 10; ++k)
         engine.step();

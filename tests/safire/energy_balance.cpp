@@ -32,7 +32,7 @@ E settled(const safire::Scene& s) {
     while (e.time() < s.settle_duration)
         e.step();
     if constexpr (E::liquid)
-        e.wet(s.liquid.volume_hat, s.liquid.half_bridges);
+        e.wet(s.liquid.half_bridges);
     if constexpr (E::solid)
         e.set_temperature(s.sintering.temperature, e.time());
     return e;

@@ -88,7 +88,7 @@ TEST_CASE("a wet bed renumbered every few steps keeps its bridges and its liquid
     using E = safire::Engine<2, safire::WetLaw<cohesive::TabulatedExact>>;
     const auto wet_run = [&](int sort_every) {
         E e = run<E>(scene, sort_every, 300);
-        e.wet(scene.liquid.volume_hat, scene.liquid.half_bridges);
+        e.wet(scene.liquid.half_bridges);
         for (std::size_t p = 0; p < e.size(); ++p) // stir by id: both beds get the same push
             e.set_velocity(p, {e.ids()[p] % 2 ? 0.1 : -0.1, e.ids()[p] % 3 ? 0.05 : -0.05});
         for (int s = 0; s < 200; ++s)

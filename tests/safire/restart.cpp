@@ -127,7 +127,7 @@ TEST_CASE("a restarted wet bed reproduces the uninterrupted run bit for bit, fil
     safire::insert_particles(run, scene);
     while (run.time() < scene.settle_duration)
         run.step();
-    run.wet(scene.liquid.volume_hat, scene.liquid.half_bridges);
+    run.wet(scene.liquid.half_bridges);
     for (std::size_t p = 0; p < run.size(); ++p) // stir: bridges stretch, rupture and re-form
         run.set_velocity(p, {p % 2 ? 0.1 : -0.1, p % 3 ? 0.05 : -0.05});
     for (int s = 0; s < 300; ++s)

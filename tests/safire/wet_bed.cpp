@@ -60,7 +60,7 @@ WetEngine wetted_bed(const safire::Scene& s, Units& given) {
     while (e.time() < s.settle_duration)
         e.step();
     REQUIRE(e.bridge_count() == 0); // settled dry: the films are empty
-    e.wet(s.liquid.volume_hat, s.liquid.half_bridges);
+    e.wet(s.liquid.half_bridges);
     // n_k whole-unit drops of V^ r^3 / 2 per particle (Mikami 1998, 3.4.1, assumption 1).
     const double quantum = e.films().quantum();
     given = 0;
@@ -147,11 +147,10 @@ TEST_CASE("wetting a bed whose contacts hold bridges is refused") {
     WetEngine e = parallel_engine(s);
     e.add_particle({0.010, 0.0005}, {0.0, 0.0}, 5e-4, 2650.0);
     e.add_particle({0.011, 0.0005}, {0.0, 0.0}, 5e-4, 2650.0); // touching: a bridge forms
-    e.wet(s.liquid.volume_hat, s.liquid.half_bridges);
+    e.wet(s.liquid.half_bridges);
     e.step();
     REQUIRE(e.bridge_count() == 3); // the pair and both particles on the distributor
-    CHECK_THROWS_WITH(e.wet(s.liquid.volume_hat, s.liquid.half_bridges),
-                      Catch::Contains("already hold liquid bridges"));
+    CHECK_THROWS_WITH(e.wet(s.liquid.half_bridges), Catch::Contains("already hold liquid bridges"));
 }
 
 TEST_CASE("a film that a rupture refills feeds a touching pair later in the same step") {
@@ -174,7 +173,7 @@ TEST_CASE("a film that a rupture refills feeds a touching pair later in the same
     e.add_particle({0.007 - 2 * overlap, 0.005}, {0.0, 0.0}, r, heavy); // 1: D
     e.add_particle({0.005, 0.005}, {0.0, 0.0}, r, heavy);               // 2: A
     e.add_particle({0.006 - overlap, 0.005}, {0.0, 0.0}, r, heavy);     // 3: C
-    e.wet(s.liquid.volume_hat, 1);
+    e.wet(1);
     e.step();
     const auto slot_of = [&](std::uint32_t i, std::uint32_t j) {
         for (std::size_t k = 0; k < e.pair_slots(); ++k)

@@ -332,9 +332,9 @@ public:
     }
 
     // Liquid laws: every film gets n_k half-bridge drops of V^ r^3 / 2 (Mikami 1998, 3.4.1,
-    // assumption 1), in units of a quantum 2^-20 of the smallest drop. Throws run_error while
-    // bridges are live (their liquid would be counted twice).
-    void wet(double volume_hat, int half_bridges) requires BridgeParts<Law>::liquid;
+    // assumption 1), V^ the particle law's, in units of a quantum 2^-20 of the smallest drop.
+    // Throws run_error while bridges are live (their liquid would be counted twice).
+    void wet(int half_bridges) requires BridgeParts<Law>::liquid;
     // The particles' films (liquid not in bridges).
     const cohesive::LiquidFilms& films() const requires liquid { return films_; }
     // Particle liquid held by the live bridges (units).

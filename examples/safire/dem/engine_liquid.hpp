@@ -157,11 +157,13 @@ void Engine<Dim, Law>::forces_and_liquid_bridges(
 }
 
 template <int Dim, class Law>
-void Engine<Dim, Law>::wet(double volume_hat, int half_bridges) requires BridgeParts<Law>::liquid {
+void Engine<Dim, Law>::wet(int half_bridges) requires BridgeParts<Law>::liquid {
     if (bridge_count() > 0)
         throw run_error("cannot wet a bed whose contacts already hold liquid bridges");
-    if (!(volume_hat > 0.0) || half_bridges < 1)
-        throw run_error("wetting needs V^ > 0 and at least one half bridge per particle");
+    if (half_bridges < 1)
+        throw run_error("wetting needs at least one half bridge per particle");
+    const double volume_hat =
+        particle_law_.template part<BridgeParts<Law>::liquid_index>().volume_hat();
     double smallest = std::numeric_limits<double>::infinity();
     for (const double r : r_)
         smallest = std::min(smallest, cohesive::half_bridge_volume(r, volume_hat));

@@ -88,7 +88,7 @@ template <class E>
 void start_bridges(E& engine, const Scene& s) {
     if constexpr (E::liquid) {
         if (engine.liquid_units() == 0)
-            engine.wet(s.liquid.volume_hat, s.liquid.half_bridges);
+            engine.wet(s.liquid.half_bridges);
     }
     if constexpr (E::solid)
         engine.set_temperature(s.sintering.temperature, engine.time() + s.sintering.start);

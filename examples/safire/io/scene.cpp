@@ -145,6 +145,8 @@ Scene read(const toml::table& root, const std::filesystem::path& file) {
     const bool step_given = time.present("step");
     const double step = time.number("step", 0.0, 0.0, inf, true, "s");
 
+    // The laws are built for the stable step and to check [contact] against the library (a
+    // model's range, the printed regression's bound), so that a refusal names the scene.
     s.stable_step = stable_step(make_laws(s), s);
     s.step = step_given ? step : s.stable_step;
     if (s.step > s.stable_step) {
