@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <utility>
 
@@ -42,10 +43,14 @@ TEST_CASE("Unequal spheres: R2 = R1 reproduces the equal-sphere solver",
         }
 }
 
-TEST_CASE("Unequal spheres: R2 -> infinity tends to the sphere-wall bridge like R1 / R2",
-          "[liquid_models][exact][unequal]") {
+namespace {
+// As R2 / R1 goes from 1e2 to 1e3 the rupture gap and the force at the gaps u h_c tend to the
+// sphere-wall bridge's, like R1 / R2: within rupture_tolerance and 3e-3 at 1e3, five times
+// closer than at 1e2.
+void check_wall_limit(std::initializer_list<double> angles, double rupture_tolerance,
+                      std::initializer_list<double> gaps) {
     for (const double v : {1e-4, 1e-2})
-        for (const double theta : {0.0, 20 * deg}) {
+        for (const double theta : angles) {
             const LaplaceYoungSolver wall(BridgeGeometry::sphere_wall, v, theta);
             const auto near = LaplaceYoungSolver::unequal_spheres(1e2, v, theta);
             const auto far = LaplaceYoungSolver::unequal_spheres(1e3, v, theta);
@@ -53,9 +58,9 @@ TEST_CASE("Unequal spheres: R2 -> infinity tends to the sphere-wall bridge like 
             const double hc = wall.rupture_gap_hat();
             const double e2 = std::abs(near.rupture_gap_hat() / hc - 1);
             const double e3 = std::abs(far.rupture_gap_hat() / hc - 1);
-            CHECK(e3 < 1e-4);
+            CHECK(e3 < rupture_tolerance);
             CHECK(e3 < 0.2 * e2);
-            for (const double u : {0.0, 0.5}) {
+            for (const double u : gaps) {
                 const double f = wall.at_gap(u * hc).force_hat;
                 const double f2 = std::abs(near.at_gap(u * hc).force_hat / f - 1);
                 const double f3 = std::abs(far.at_gap(u * hc).force_hat / f - 1);
@@ -63,6 +68,12 @@ TEST_CASE("Unequal spheres: R2 -> infinity tends to the sphere-wall bridge like 
                 CHECK(f3 < 0.2 * f2);
             }
         }
+}
+} // namespace
+
+TEST_CASE("Unequal spheres: R2 -> infinity tends to the sphere-wall bridge like R1 / R2",
+          "[liquid_models][exact][unequal]") {
+    check_wall_limit({0.0, 20 * deg}, 1e-4, {0.0, 0.5});
 }
 
 TEST_CASE("Unequal spheres: an independent ODE integration from the neck meets both spheres",
@@ -179,25 +190,7 @@ TEST_CASE("Unequal spheres: the pull is the derivative of the surface energy at 
 
 TEST_CASE("Unequal spheres, 40-60 deg: R2 -> infinity tends to the sphere-wall bridge",
           "[liquid_models][exact][unequal]") {
-    for (const double v : {1e-4, 1e-2})
-        for (const double theta : {40 * deg, 60 * deg}) {
-            const LaplaceYoungSolver wall(BridgeGeometry::sphere_wall, v, theta);
-            const auto near = LaplaceYoungSolver::unequal_spheres(1e2, v, theta);
-            const auto far = LaplaceYoungSolver::unequal_spheres(1e3, v, theta);
-            INFO("V^ = " << v << ", theta = " << theta / deg);
-            const double hc = wall.rupture_gap_hat();
-            const double e2 = std::abs(near.rupture_gap_hat() / hc - 1);
-            const double e3 = std::abs(far.rupture_gap_hat() / hc - 1);
-            CHECK(e3 < 1e-3);
-            CHECK(e3 < 0.2 * e2);
-            for (const double u : {0.0, 0.5, 0.9}) {
-                const double f = wall.at_gap(u * hc).force_hat;
-                const double f2 = std::abs(near.at_gap(u * hc).force_hat / f - 1);
-                const double f3 = std::abs(far.at_gap(u * hc).force_hat / f - 1);
-                CHECK(f3 < 3e-3);
-                CHECK(f3 < 0.2 * f2);
-            }
-        }
+    check_wall_limit({40 * deg, 60 * deg}, 1e-3, {0.0, 0.5, 0.9});
 }
 
 TEST_CASE("Unequal spheres as R2 -> R1 at 40-60 deg: the equal family up to where an asymmetric "
