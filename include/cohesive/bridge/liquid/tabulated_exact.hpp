@@ -7,14 +7,13 @@
 // Lagrange (cubic) in ln V^ and theta (the force near the fold is sensitive to h_c^); of F^,
 // linear in ln V^ and theta and cubic in q: 16 + 16 table values per force. The
 // data header detail/tabulated_exact_data.hpp is written by
-// detail/tabulated_exact_generate.cpp (bench_tabulated_exact_generate > the header). Domain (inside the exact solver's):
-// sphere-sphere V^ in [1e-5, 0.1], theta in [0, 60 deg]; sphere-wall V^ in [1e-5, 0.1], theta in
-// [0, 60 deg]. With Extrapolation::allow,
-// (V^, theta) outside is clamped to the box. Accuracy and cost against the solver and the
-// regressions: docs/bridge-models.md.
+// detail/tabulated_exact_generate.cpp (bench_tabulated_exact_generate > the header). Domain (inside
+// the exact solver's): sphere-sphere V^ in [1e-5, 0.1], theta in [0, 60 deg]; sphere-wall V^ in
+// [1e-5, 0.1], theta in [0, 60 deg]. With Extrapolation::allow, (V^, theta) outside is clamped to
+// the box. Accuracy and cost against the solver and the regressions: docs/bridge-models.md.
 
-#include <cohesive/bridge/liquid/force_model.hpp>
 #include <cohesive/bridge/liquid/detail/tabulated_exact_data.hpp>
+#include <cohesive/bridge/liquid/force_model.hpp>
 
 #include <algorithm>
 #include <array>
