@@ -76,6 +76,27 @@ TEST_CASE("Unequal spheres: R2 -> infinity tends to the sphere-wall bridge like 
     check_wall_limit({0.0, 20 * deg}, 1e-4, {0.0, 0.5});
 }
 
+namespace {
+// An independent odeint integration of Eq. 2.1 from the bridge's neck, on both sides, meets
+// sphere 1 (radius 1) and sphere 2 (radius `ratio`) at the contact angle theta, with the
+// solved gap and volume v.
+void check_against_ode(const LaplaceYoungBridge& b, double ratio, double v, double theta) {
+    const double p1 = b.filling_angle, p2 = b.filling_angle_2;
+    const double h = b.mean_curvature_hat, y0 = b.neck_radius_hat;
+    const State one = integrate_to_radius(h, y0, std::sin(p1), -1.0);
+    const State two = integrate_to_radius(h, y0, ratio * std::sin(p2), 1.0);
+    INFO("R2/R1 = " << ratio << ", theta = " << theta / deg << ", V^ = " << v
+                    << ", h^ = " << b.gap_hat);
+    CHECK(one[2] == Approx(0.5 * pi - p1 - theta).margin(1e-9));
+    CHECK(two[2] == Approx(0.5 * pi - p2 - theta).margin(1e-9));
+    // Centre distance 1 + R2/R1 + h^: the profile's length plus the sphere parts.
+    CHECK(two[0] - one[0] ==
+          Approx(b.gap_hat + (1 - std::cos(p1)) + ratio * (1 - std::cos(p2))).epsilon(1e-9));
+    CHECK(one[3] + two[3] - cap(p1) - ratio * ratio * ratio * cap(p2) == Approx(v).epsilon(1e-8));
+    CHECK(b.volume_hat == Approx(v).epsilon(1e-10));
+}
+} // namespace
+
 TEST_CASE("Unequal spheres: an independent ODE integration from the neck meets both spheres",
           "[liquid_models][exact][unequal]") {
     for (const double ratio : {2.0, 4.0})
@@ -85,20 +106,7 @@ TEST_CASE("Unequal spheres: an independent ODE integration from the neck meets b
             for (const double u : {0.0, 0.5, 0.95}) {
                 const auto b = s.at_gap(u * s.rupture_gap_hat());
                 REQUIRE(b.status == BridgeStatus::bridge);
-                const double p1 = b.filling_angle, p2 = b.filling_angle_2;
-                const double h = b.mean_curvature_hat, y0 = b.neck_radius_hat;
-                const State one = integrate_to_radius(h, y0, std::sin(p1), -1.0);
-                const State two = integrate_to_radius(h, y0, ratio * std::sin(p2), 1.0);
-                INFO("R2/R1 = " << ratio << ", theta = " << theta / deg << ", h^ = " << b.gap_hat);
-                CHECK(one[2] == Approx(0.5 * pi - p1 - theta).margin(1e-9));
-                CHECK(two[2] == Approx(0.5 * pi - p2 - theta).margin(1e-9));
-                // Centre distance 1 + R2/R1 + h^: the profile's length plus the sphere parts.
-                CHECK(two[0] - one[0] ==
-                      Approx(b.gap_hat + (1 - std::cos(p1)) + ratio * (1 - std::cos(p2)))
-                          .epsilon(1e-9));
-                CHECK(one[3] + two[3] - cap(p1) - ratio * ratio * ratio * cap(p2) ==
-                      Approx(v).epsilon(1e-8));
-                CHECK(b.volume_hat == Approx(v).epsilon(1e-10));
+                check_against_ode(b, ratio, v, theta);
             }
         }
 }
@@ -123,20 +131,9 @@ TEST_CASE("Unequal spheres, 40-60 deg: the ODE from the neck meets both spheres,
                 for (const double u : {0.0, 0.5, 0.95, 0.999, 1.0}) {
                     const auto b = u < 1.0 ? s.at_gap(u * s.rupture_gap_hat()) : s.fold();
                     REQUIRE(b.status == BridgeStatus::bridge);
+                    check_against_ode(b, ratio, v, theta);
                     const double p1 = b.filling_angle, p2 = b.filling_angle_2;
                     const double h = b.mean_curvature_hat, y0 = b.neck_radius_hat;
-                    const State one = integrate_to_radius(h, y0, std::sin(p1), -1.0);
-                    const State two = integrate_to_radius(h, y0, ratio * std::sin(p2), 1.0);
-                    INFO("R2/R1 = " << ratio << ", theta = " << theta / deg << ", V^ = " << v
-                                    << ", h^ = " << b.gap_hat);
-                    CHECK(one[2] == Approx(0.5 * pi - p1 - theta).margin(1e-9));
-                    CHECK(two[2] == Approx(0.5 * pi - p2 - theta).margin(1e-9));
-                    CHECK(two[0] - one[0] ==
-                          Approx(b.gap_hat + (1 - std::cos(p1)) + ratio * (1 - std::cos(p2)))
-                              .epsilon(1e-9));
-                    CHECK(one[3] + two[3] - cap(p1) - ratio * ratio * ratio * cap(p2) ==
-                          Approx(v).epsilon(1e-8));
-                    CHECK(b.volume_hat == Approx(v).epsilon(1e-10));
                     CHECK(contact_line_force(h, std::sin(p1), p1, theta) ==
                           Approx(b.force_hat).epsilon(1e-12));
                     CHECK(contact_line_force(h, ratio * std::sin(p2), p2, theta) ==
