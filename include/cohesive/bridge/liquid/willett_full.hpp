@@ -44,7 +44,7 @@ public:
                                     x * (-0.0005 - 0.0003505 * t - 0.00029076 * t2)));
         const double scale = wall ? 4.0 : 2.0; // F^ = (R* / R) 2 F*
         if (!(gap_hat > 0.0))
-            return scale * std::exp(f1);
+            return finite_extrapolation(scale * std::exp(f1), volume_hat);
         const double f2 = (1.9222 - 0.57473 * t - 1.2918 * t2) +
                           x * ((-0.0668 - 0.1201 * t - 0.22574 * t2) +
                                x * (-0.0013375 - 0.0068988 * t - 0.01137 * t2));
@@ -56,11 +56,22 @@ public:
                           x * ((0.03345 + 0.04543 * t - 0.09056 * t2) +
                                x * (0.0018574 + 0.004456 * t - 0.006257 * t2));
         const double ln_s = std::log(0.5 * gap_hat * std::sqrt((wall ? 2.0 : 1.0) / volume_hat));
-        return scale * std::exp(f1 - f2 * std::exp(ln_s * (f3 + f4 * ln_s)));
+        return finite_extrapolation(scale * std::exp(f1 - f2 * std::exp(ln_s * (f3 + f4 * ln_s))),
+                                    volume_hat);
     }
 
     double rupture_gap_hat(BridgeGeometry g, double volume_hat, double contact_angle) const {
         return Willett().rupture_gap_hat(g, volume_hat, contact_angle);
+    }
+
+private:
+    // Far outside the fit's range (Extrapolation::allow) its polynomials in ln V^ overflow the
+    // exponential: such a V^ is refused rather than answered with an infinite force.
+    static double finite_extrapolation(double force_hat, double volume_hat) {
+        if (!std::isfinite(force_hat))
+            throw invalid_parameter("volume_hat", volume_hat,
+                                    "one where the extrapolated fit is finite (WillettFull)");
+        return force_hat;
     }
 };
 
